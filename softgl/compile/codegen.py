@@ -38,13 +38,14 @@ def _deps(node) -> list[int]:
     return list(args)
 
 
-def generate(nodes: list, outputs: list[int], sampler_states: list) -> tuple[str, dict]:
+def generate(nodes: list, outputs: list[int], sampler_states: list, n_params=(0, 0)) -> tuple[str, dict]:
     """Source of a module defining ``kernel`` (see the module docstring), and a summary.
 
     ``sampler_states``: per sampler slot, its packed (ints, floats) state (kernels.pack).
-    They become frozen global arrays of the module -- compile-time constants to LLVM --
-    so the kernel is specialised on filters, wrap modes, LOD clamps and anisotropy (and
-    its cache key changes with them); texel data stays a runtime argument.
+    Each (slot, texture function) used becomes a call of a lookup compiled for that state
+    (softgl.compile.lookups: filters, wrap modes, LOD clamps and anisotropy are constants
+    there); texel data stays a runtime argument, as pointers. ``n_params``: how many
+    float32 and float64 parameters the graph has.
     """
     live, stack = set(), list(outputs)
     while stack:
@@ -89,6 +90,7 @@ def generate(nodes: list, outputs: list[int], sampler_states: list) -> tuple[str
         return f"d{i}" if kind[i] == "deriv" else f"v{i}"
 
     phase_src, phase_sig = [], []
+    used_lookups: set[tuple[int, str]] = set()
     for L, body_nodes in enumerate(phases):
         if not body_nodes:
             phase_sig.append(None)
@@ -97,8 +99,8 @@ def generate(nodes: list, outputs: list[int], sampler_states: list) -> tuple[str
         ext = sorted({a for i in body_nodes for a in _deps(nodes[i]) if a not in inside})
         exports = [i for i in body_nodes if i in needed_later]
         slots = sorted({nodes[i][1][0] for i in body_nodes if nodes[i][0] == "tex"})
-        sargs = [f"s{k}{p}" for k in slots for p in "doz"]
-        params = [name(a) for a in ext] + ["P4", "P8"] + sargs
+        sargs = [f"T{k}" for k in slots]
+        params = [name(a) for a in ext] + ["p4", "p8"] + sargs
         # arguments travel in tuples of <= 20: CPython compiles a call with more than 30
         # arguments as f(*args), which numba cannot inline
         groups = [params[i:i + 20] for i in range(0, len(params), 20)]
@@ -111,7 +113,7 @@ def generate(nodes: list, outputs: list[int], sampler_states: list) -> tuple[str
             if op == "const":
                 src.append(f"    {v} = {const_name(i)}")
             elif op == "param":
-                src.append(f"    {v} = P{dt[1]}[{args[0]}]")
+                src.append(f"    {v} = p{dt[1]}[{args[0]}]")
             elif op == "cast":
                 a = name(args[0])
                 src_dt = nodes[args[0]][2]
@@ -141,8 +143,8 @@ def generate(nodes: list, outputs: list[int], sampler_states: list) -> tuple[str
             elif op == "tex":
                 slot, dim, tkind, coords, extra, mask, fill = args
                 fn = ("cube" if dim == 3 else "tex2d") + ("_grad" if tkind == "grad" else "_lod")
-                call = (f"{fn}(s{slot}d, s{slot}o, s{slot}z, S{slot}I, S{slot}F, "
-                        + ", ".join(name(a) for a in list(coords) + list(extra)) + ")")
+                used_lookups.add((slot, fn))
+                call = f"L{slot}_{fn}(T{slot}, " + ", ".join(name(a) for a in list(coords) + list(extra)) + ")"
                 outs = ", ".join(f"t{i}_{c}" for c in range(4))
                 if mask >= 0:
                     lines_mod.append(f"F{i} = np.float32(float({fill!r}))")
@@ -159,45 +161,61 @@ def generate(nodes: list, outputs: list[int], sampler_states: list) -> tuple[str
 
     # ---- the kernel ----
     ins = [i for i in order if kind[i] == "in"]
-    samp_args = [f"s{k}{p}" for k in range(len(sampler_states)) for p in "doz"]
-    for k_, (ints, floats) in enumerate(sampler_states):
-        lines_mod.append(f"S{k_}I = np.array({[int(v) for v in ints]!r}, np.int64)")
-        fl = ", ".join("float(%r)" % repr(float(v)) for v in floats)
-        lines_mod.append(f"S{k_}F = np.array([{fl}], np.float32)")
+    samp_args = [f"T{k}" for k in range(len(sampler_states))]
+    for slot, fn in sorted(used_lookups):
+        ints, floats = sampler_states[slot]
+        fl = ", ".join(repr(float(v)) for v in floats)
+        lines_mod.append(f"L{slot}_{fn} = lookup_function({fn!r}, {[int(v) for v in ints]!r}, [{fl}])")
     args = (["qx", "qy", "qtri", "vert", "edge", "area2", "zs", "inv_w", "front", "smooth", "flat",
              "prov", "P4", "P8"] + samp_args + ["color", "zout", "counts"])
-    k = [f"@njit_parallel", f"def kernel({', '.join(args)}):",
-         "    for r in prange(qtri.shape[0]):",
+    # Per quad, values that cross a level (inputs and exports) live in ``val[fragment, slot]``
+    # as float64 (exact for float32 and bool), so the per-fragment code is a loop, not four
+    # copies: numba's type inference time grows with the number of variables.
+    slot_of = {i: m for m, i in enumerate(ins + [i for sig in phase_sig if sig for i in sig[1]])}
+
+    def read(i):
+        if kind[i] == "deriv":
+            return f"d{i}"
+        dt = nodes[i][2]
+        v = f"val[j, {slot_of[i]}]"
+        return f"({v} != 0)" if dt == "b" else v if dt == "f8" else f"np.float32({v})"
+
+    # uniforms travel as tuples of scalars: an array argument would be reference-counted per call
+    k = [f"@njit", f"def kernel(lo, hi, {', '.join(args)}):",
+         f"    p4 = ({''.join(f'P4[{i}], ' for i in range(n_params[0]))})",
+         f"    p8 = ({''.join(f'P8[{i}], ' for i in range(n_params[1]))})",
+         f"    val = np.empty((4, {max(len(slot_of), 1)}), np.float64)",
+         "    for r in range(lo, hi):",
          "        t = qtri[r]",
          "        a = np.float64(area2[t])",
          "        w0, w1, w2 = inv_w[t, 0] / a, inv_w[t, 1] / a, inv_w[t, 2] / a",
          "        i0, i1, i2 = vert[t, 0], vert[t, 1], vert[t, 2]",
-         "        pv = prov[t]"]
-    for j in range(4):
-        k += [f"        x = qx[r] + {j & 1}", f"        y = qy[r] + {j >> 1}",
-              "        e0 = np.float64(edge[t, 0, 0] + x * edge[t, 0, 1] + y * edge[t, 0, 2])",
-              "        e1 = np.float64(edge[t, 1, 0] + x * edge[t, 1, 1] + y * edge[t, 1, 2])",
-              "        e2 = np.float64(edge[t, 2, 0] + x * edge[t, 2, 1] + y * edge[t, 2, 2])",
-              "        p0, p1, p2 = e0 * w0, e1 * w1, e2 * w2",
-              "        oow = p0 + p1 + p2",
-              f"        zout[4 * r + {j}] = np.float32(e0 * zs[t, 0] + e1 * zs[t, 1] + e2 * zs[t, 2])",
-              "        s = 1.0 / oow",
-              "        p0, p1, p2 = p0 * s, p1 * s, p2 * s"]
-        for i in ins:
-            what = nodes[i][1][0]
-            v = f"v{i}_{j}"
-            if what[0] == "smooth":
-                c = what[1]
-                k.append(f"        {v} = np.float32(p0 * smooth[i0, {c}] + p1 * smooth[i1, {c}] + p2 * smooth[i2, {c}])")
-            elif what[0] == "flat":
-                k.append(f"        {v} = flat[pv, {what[1]}]")
-            elif what[0] == "fc":
-                c = what[1]
-                expr = {0: "x + 0.5", 1: "y + 0.5", 2: "e0 * zs[t, 0] + e1 * zs[t, 1] + e2 * zs[t, 2]",
-                        3: "oow"}[c]
-                k.append(f"        {v} = np.float32({expr})")
-            elif what[0] == "front":
-                k.append(f"        {v} = front[t]")
+         "        pv = prov[t]",
+         "        for j in range(4):",
+         "            x = qx[r] + (j & 1)",
+         "            y = qy[r] + (j >> 1)",
+         "            e0 = np.float64(edge[t, 0, 0] + x * edge[t, 0, 1] + y * edge[t, 0, 2])",
+         "            e1 = np.float64(edge[t, 1, 0] + x * edge[t, 1, 1] + y * edge[t, 1, 2])",
+         "            e2 = np.float64(edge[t, 2, 0] + x * edge[t, 2, 1] + y * edge[t, 2, 2])",
+         "            p0, p1, p2 = e0 * w0, e1 * w1, e2 * w2",
+         "            oow = p0 + p1 + p2",
+         "            zout[4 * r + j] = np.float32(e0 * zs[t, 0] + e1 * zs[t, 1] + e2 * zs[t, 2])",
+         "            s = 1.0 / oow",
+         "            p0, p1, p2 = p0 * s, p1 * s, p2 * s"]
+    for i in ins:
+        what = nodes[i][1][0]
+        v = f"val[j, {slot_of[i]}]"
+        if what[0] == "smooth":
+            c = what[1]
+            k.append(f"            {v} = np.float32(p0 * smooth[i0, {c}] + p1 * smooth[i1, {c}] + p2 * smooth[i2, {c}])")
+        elif what[0] == "flat":
+            k.append(f"            {v} = flat[pv, {what[1]}]")
+        elif what[0] == "fc":
+            expr = {0: "x + 0.5", 1: "y + 0.5", 2: "e0 * zs[t, 0] + e1 * zs[t, 1] + e2 * zs[t, 2]",
+                    3: "oow"}[what[1]]
+            k.append(f"            {v} = np.float32({expr})")
+        elif what[0] == "front":
+            k.append(f"            {v} = 1.0 if front[t] else 0.0")
     for L, sig in enumerate(phase_sig):
         for i in order:                            # derivatives this level needs
             if kind[i] == "deriv" and level[i] == L:
@@ -206,25 +224,23 @@ def generate(nodes: list, outputs: list[int], sampler_states: list) -> tuple[str
                 if kind[a] == "deriv":
                     k.append(f"        d{i} = d{a} - d{a}")
                 else:
-                    k.append(f"        d{i} = v{a}_{other} - v{a}_0")
+                    m = slot_of[a]
+                    k.append(f"        d{i} = np.float32(val[{other}, {m}]) - np.float32(val[0, {m}])")
         if sig is None:
             continue
         ext, exports, slots, sargs = sig
-        for j in range(4):
-            call_args = [f"d{a}" if kind[a] == "deriv" else f"v{a}_{j}" for a in ext] + ["P4", "P8"] + sargs
-            groups = [call_args[i:i + 20] for i in range(0, len(call_args), 20)]
-            lhs = [f"v{i}_{j}" for i in exports] + [f"c{s}_{j}" for s in slots]
-            k.append(f"        {', '.join(lhs)}{',' if len(lhs) == 1 else ''} = _p{L}("
-                     + ", ".join(f"({', '.join(grp)},)" for grp in groups) + ")")
-        for s in slots:
-            k.append(f"        counts[r, {s}] += c{s}_0 + c{s}_1 + c{s}_2 + c{s}_3")
-    for j in range(4):
-        for c, o in enumerate(outputs):
-            ref = f"d{o}" if kind[o] == "deriv" else f"v{o}_{j}"
-            k.append(f"        color[4 * r + {j}, {c}] = {ref}")
+        call_args = [read(a) for a in ext] + ["p4", "p8"] + sargs
+        groups = [call_args[i:i + 20] for i in range(0, len(call_args), 20)]
+        k += ["        for j in range(4):",
+              f"            res = _p{L}(" + ", ".join(f"({', '.join(grp)},)" for grp in groups) + ")"]
+        k += [f"            val[j, {slot_of[i]}] = res[{q}]" for q, i in enumerate(exports)]
+        k += [f"            counts[r, {s}] += res[{len(exports) + q}]" for q, s in enumerate(slots)]
+    k.append("        for j in range(4):")
+    k += [f"            color[4 * r + j, {c}] = {read(o)}" for c, o in enumerate(outputs)]
     header = ["# generated by softgl.compile -- do not edit", "import numpy as np",
-              "from softgl.compile.runtime import gpow, cube_grad, cube_lod, tex2d_grad, tex2d_lod",
-              "from softgl.compile.jit import njit, njit_inline, njit_parallel, prange", ""]
+              "from softgl.compile.runtime import gpow",
+              "from softgl.compile.lookups import lookup_function",
+              "from softgl.compile.jit import njit", ""]
     src = "\n".join(header + lines_mod + [""] + [p + "\n" for p in phase_src] + ["\n".join(k), ""])
     summary = {"nodes": len(live), "levels": top + 1,
                "lookups": sum(1 for i in order if nodes[i][0] == "tex"),

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..glsl import _trace
 from ..glsl._trace import Unsupported, traceable
-from . import codegen, runtime
+from . import codegen, lookups, runtime
 from .sym import B, F4, F8, Graph, Sym
 
 
@@ -95,37 +95,67 @@ def _where(exc: BaseException, fn) -> str:
     return f"{f}:{lineno}: {linecache.getline(f, lineno).strip()}"
 
 
-def _dependencies_digest() -> str:
-    h = hashlib.sha256(numba.__version__.encode() + np.__version__.encode())
-    from ..texture import kernels
-    for mod in (runtime, kernels, sys.modules[codegen.__name__]):
-        h.update(Path(mod.__file__).read_bytes())
-    return h.hexdigest()
+def _digest(prefix: str) -> str:
+    """Hash of what a generated module of kind ``prefix`` runs besides its own source.
+
+    numba's cache sees only the generated file, not the softgl code it calls or inlines,
+    so that code's source is part of the key. Lookups ("tex") do not depend on the
+    kernel generator, so changing it does not recompile every sampler state.
+    """
+    if prefix not in _DIGESTS:
+        from ..texture import kernels
+        h = hashlib.sha256(numba.__version__.encode() + np.__version__.encode())
+        deps = (runtime, kernels, lookups) + ((sys.modules[codegen.__name__],) if prefix == "fs" else ())
+        for mod in deps:
+            h.update(Path(mod.__file__).read_bytes())
+        _DIGESTS[prefix] = h.hexdigest()
+    return _DIGESTS[prefix]
 
 
 _LOADED: dict[str, object] = {}
-_DIGEST: list[str] = []
+_DIGESTS: dict[str, str] = {}
 
 
-def load_kernel(src: str):
-    """Write ``src`` to the cache folder (keyed by its hash) and import its ``kernel``."""
-    if not _DIGEST:
-        _DIGEST.append(_dependencies_digest())
-    key = hashlib.sha256((_DIGEST[0] + src).encode()).hexdigest()[:24]
+def load_module(src: str, prefix: str):
+    """Write ``src`` to the cache folder (keyed by its hash) and import it, once per process."""
+    key = prefix + "_" + hashlib.sha256((_digest(prefix) + src).encode()).hexdigest()[:24]
     if key in _LOADED:
-        return _LOADED[key], key
-    path = cache_dir() / f"fs_{key}.py"
+        return _LOADED[key]
+    path = cache_dir() / f"{key}.py"
     if not path.exists() or path.read_text() != src:
         tmp = path.with_suffix(f".tmp{os.getpid()}")
         tmp.write_text(src)
         os.replace(tmp, path)
-    name = f"softgl_kernels.fs_{key}"
+    name = f"softgl_kernels.{key}"
     spec = importlib.util.spec_from_file_location(name, path)
     mod = importlib.util.module_from_spec(spec)
     sys.modules[name] = mod
     spec.loader.exec_module(mod)
-    _LOADED[key] = mod.kernel
-    return mod.kernel, key
+    _LOADED[key] = mod
+    return mod
+
+
+_POOL: list = []
+
+
+def run_chunks(kernel, start: int, n: int, args: tuple):
+    """``kernel(lo, hi, *args)`` over [start, n) in chunks, on numba.get_num_threads() threads.
+
+    The kernel is nogil, so Python threads run it in parallel. They replace a numba
+    ``prange`` kernel, whose parfor compilation took 1.5-3.5 s per shader; one Python
+    call per chunk costs microseconds. Eight chunks per thread balance uneven quads.
+    """
+    threads = numba.get_num_threads()
+    if threads == 1 or n - start < 256:
+        kernel(start, n, *args)
+        return
+    if not _POOL or _POOL[0]._max_workers != threads:
+        from concurrent.futures import ThreadPoolExecutor
+        _POOL[:] = [ThreadPoolExecutor(threads, thread_name_prefix="softgl-shade")]
+    step = -(-(n - start) // (8 * threads))
+    jobs = [_POOL[0].submit(kernel, lo, min(n, lo + step), *args) for lo in range(start, n, step)]
+    for job in jobs:
+        job.result()
 
 
 class FragmentCompiler:
@@ -172,9 +202,11 @@ class FragmentCompiler:
             op = exc.operation if isinstance(exc, Unsupported) else f"{type(exc).__name__}: {exc}"
             return self._fail(exc, f"{op} (at {_where(exc, self.fragment)})")
         traced = time.perf_counter()
-        src, summary = codegen.generate(g.nodes, outs, [s.state for s in g.samplers])
+        src, summary = codegen.generate(g.nodes, outs, [s.state for s in g.samplers],
+                                       (len(g.params[F4]), len(g.params[F8])))
         try:
-            kernel, key = load_kernel(src)
+            module = load_module(src, "fs")
+            kernel, key = module.kernel, module.__name__.rsplit(".", 1)[1]
         except Exception as exc:                      # noqa: BLE001
             return self._fail(exc, f"internal error generating the kernel: {type(exc).__name__}: {exc}")
         self.stats.update(summary, key=key, trace_s=traced - started)
@@ -193,16 +225,19 @@ class FragmentCompiler:
         else:
             prov = np.zeros(len(tri), np.int64)
             flat = np.zeros((1, 1), np.float32)
-        samp = []
-        for s in g.samplers:
-            samp += [s.texture.data, s.texture.offsets, s.texture.sizes]
+        samp = [runtime.texture_pointers(s.texture) for s in g.samplers]
         p4 = np.asarray(g.params[F4], np.float32)
         p8 = np.asarray(g.params[F8], np.float64)
         started = time.perf_counter()
         first = not getattr(kernel, "signatures", None)
+        args = (quads.qx, quads.qy, quads.tri, tri.vert, tri.edge, tri.area2, tri.zs, tri.inv_w, tri.front,
+                np.ascontiguousarray(smooth, np.float32), flat, prov, p4, p8, *samp, color, z, counts)
         try:
-            kernel(quads.qx, quads.qy, quads.tri, tri.vert, tri.edge, tri.area2, tri.zs, tri.inv_w, tri.front,
-                   np.ascontiguousarray(smooth, np.float32), flat, prov, p4, p8, *samp, color, z, counts)
+            done = 0
+            if first:                      # compile once, on one quad, before the threads start
+                done = min(r, 1)
+                kernel(0, done, *args)
+            run_chunks(kernel, done, r, args)
         except Exception as exc:                      # noqa: BLE001
             if self.mode is True:
                 raise

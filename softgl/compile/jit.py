@@ -4,6 +4,3 @@ import numba
 njit = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
 njit_parallel = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy", parallel=True)
 prange = numba.prange
-#: Phase functions: inlined into the kernel (numba IR), so no array argument crosses a call
-#: boundary per fragment (each such crossing costs atomic reference counting).
-njit_inline = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy", inline="always")
