@@ -1,11 +1,12 @@
-"""Fused shader compilation (issue 9): the envmap scene eager vs compiled vs Mesa llvmpipe, same run.
+"""Fused shader compilation: a scene eager vs compiled vs Mesa llvmpipe, same run.
 
-    /work/venv/bin/python benchmarks/bench_compile.py [--size 1024] [--repeats 3]
+    python benchmarks/bench_compile.py [--scene envmap|earth] [--size 1024] [--repeats 3]
 
 Prints frame times and ratios to llvmpipe, the breakdown of each pass (fragment shading
-vs the rest: vertex stage, setup, rasterization, depth/resolve), the image difference
-between the paths, and the compile times: the first compile into an empty cache folder
-and the cached load in a fresh process (both measured in subprocesses).
+vs the rest: vertex stage, setup, rasterization, depth/resolve), what sampling costs
+inside the compiled shading (the same kernels with every lookup replaced by a constant),
+the image difference between the paths, and the compile times: the first compile into
+an empty cache folder and the cached load in a fresh process (both in subprocesses).
 """
 from __future__ import annotations
 
@@ -21,8 +22,12 @@ import time
 import numpy as np
 
 import softgl as sg
-from softgl.scene.envmap_scene import EnvmapScene, build_frame
+from softgl.compile import FragmentCompiler
+from softgl.scene import earth, envmap_scene
 from softgl.scene.frame import render_frame
+
+SCENES = {"envmap": (envmap_scene.EnvmapScene, envmap_scene.build_frame),
+          "earth": (earth.EarthScene, earth.build_frame)}
 
 
 class _Timed:
@@ -39,13 +44,16 @@ class _Timed:
             self.seconds += time.perf_counter() - t
 
 
-def make_frame(scene, mode):
-    frame = build_frame(scene)
+def make_frame(name, scene, mode):
+    """The scene's frame with every pass eager, compiled, or compiled without sampling."""
+    frame = SCENES[name][1](scene)
     for p in frame.passes:
         fs = p.program.fragment
         if mode == "eager":
             fs = _Timed(fs)
-        p.program = sg.Program(p.program.vertex, fs, compile=mode == "compiled")
+        p.program = sg.Program(p.program.vertex, fs, compile=mode != "eager")
+        if mode == "no sampling":
+            p.program._compiler = FragmentCompiler(fs, True, sampling=False)
     return frame
 
 
@@ -71,10 +79,10 @@ def time_frame(frame, repeats):
     return img, best
 
 
-def compile_probe(size):
+def compile_probe(name, size):
     """In a subprocess: build the compiled frame once and report the first-call kernel times."""
-    scene = EnvmapScene(width=size, height=size)
-    frame = make_frame(scene, "compiled")
+    scene = SCENES[name][0](width=size, height=size)
+    frame = make_frame(name, scene, "compiled")
     t = time.perf_counter()
     render_frame(frame)
     out = {"frame_s": time.perf_counter() - t}
@@ -87,30 +95,31 @@ def compile_probe(size):
 
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument("--scene", choices=sorted(SCENES), default="envmap")
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--probe", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--no-compile-times", action="store_true")
     args = ap.parse_args()
     if args.probe:
-        return compile_probe(args.size)
+        return compile_probe(args.scene, args.size)
 
-    scene = EnvmapScene(width=args.size, height=args.size)
-    print(f"envmap scene {args.size}x{args.size}, effects {', '.join(scene.effects)}; "
+    scene = SCENES[args.scene][0](width=args.size, height=args.size)
+    print(f"{args.scene} scene {args.size}x{args.size}, effects {', '.join(scene.effects)}; "
           f"numba threads {sg.numba_config.threading_summary()['threads']}")
 
     if not args.no_compile_times:
         with tempfile.TemporaryDirectory() as d:
             env = dict(os.environ, SOFTGL_CACHE=d)
-            cmd = [sys.executable, __file__, "--probe", "--size", "64"]
+            cmd = [sys.executable, __file__, "--probe", "--scene", args.scene, "--size", "64"]
             first = json.loads(subprocess.run(cmd, env=env, capture_output=True, text=True, check=True).stdout.splitlines()[-1])
             cached = json.loads(subprocess.run(cmd, env=env, capture_output=True, text=True, check=True).stdout.splitlines()[-1])
-        for name in ("skybox", "object"):
+        for name in (k for k in first if k != "frame_s"):
             print(f"compile {name:7s}: first compile {first[name]['first_call_s']:.2f} s, cached load "
                   f"{cached[name]['first_call_s']:.3f} s (fresh process), {first[name]['nodes']} nodes, "
                   f"{first[name]['lookups']} lookups, trace {first[name]['trace_s'] * 1e3:.1f} ms")
 
-    frames = {m: make_frame(scene, m) for m in ("eager", "compiled")}
+    frames = {m: make_frame(args.scene, scene, m) for m in ("eager", "compiled", "no sampling")}
     results = {m: time_frame(f, args.repeats) for m, f in frames.items()}
 
     from softgl.testing import llvmpipe
@@ -125,11 +134,18 @@ def main():
     else:
         print(f"llvmpipe unavailable: {why}")
     for m, (img, r) in results.items():
+        if m == "no sampling":
+            continue
         ratio = f"  {r['total'] / gl_time:.2f}x llvmpipe" if gl_time else ""
         parts = "; ".join(f"{k} {v[0]:.3f} s (shading {v[1]:.3f} s, rest {v[0] - v[1]:.3f} s)"
                           for k, v in r.items() if isinstance(v, tuple))
         print(f"{m:9s}  frame {r['total']:.3f} s (best of {args.repeats}, median {r['median']:.3f}){ratio}\n"
               f"           {parts}")
+    sampled, unsampled = results["compiled"][1], results["no sampling"][1]
+    for k, v in sampled.items():
+        if isinstance(v, tuple):
+            print(f"sampling in {k}: {v[1] - unsampled[k][1]:.3f} s of {v[1]:.3f} s shading "
+                  f"(the same kernel without lookups shades in {unsampled[k][1]:.3f} s)")
     a, b = results["eager"][0], results["compiled"][0]
     d = np.abs(a - b)
     print(f"compiled vs eager: max |diff| {d.max():.3g}, {np.count_nonzero(d)} of {d.size} values differ")

@@ -161,11 +161,13 @@ def run_chunks(kernel, start: int, n: int, args: tuple):
 class FragmentCompiler:
     """The compiled form of one fragment shader: ``run`` shades quad records, or returns None (eager)."""
 
-    def __init__(self, fragment, mode="auto"):
+    def __init__(self, fragment, mode="auto", *, sampling: bool = True):
+        """``sampling=False``: every lookup returns (0.5, 0.5, 0.5, 1), to profile the rest."""
         if mode not in (True, "auto"):
             raise ValueError(f"compile: expected True, False or 'auto', got {mode!r}")
         self.fragment = fragment
         self.mode = mode
+        self.sampling = sampling
         self.failed: str | None = None
         self.stats: dict = {}
 
@@ -203,7 +205,7 @@ class FragmentCompiler:
             return self._fail(exc, f"{op} (at {_where(exc, self.fragment)})")
         traced = time.perf_counter()
         src, summary = codegen.generate(g.nodes, outs, [s.state for s in g.samplers],
-                                       (len(g.params[F4]), len(g.params[F8])))
+                                       (len(g.params[F4]), len(g.params[F8])), self.sampling)
         try:
             module = load_module(src, "fs")
             kernel, key = module.kernel, module.__name__.rsplit(".", 1)[1]

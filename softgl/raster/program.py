@@ -15,7 +15,7 @@ from __future__ import annotations
 
 
 class Program:
-    """Program(vertex=vs, fragment=fs, *, flat=(), discard=False).
+    """Program(vertex=vs, fragment=fs, *, flat=(), discard=False, compile="auto").
 
     Args:
         vertex: the vertex shader ``vs(v, u) -> dict``.
@@ -23,18 +23,19 @@ class Program:
         flat: names of varyings declared ``flat``: not interpolated, every fragment of a
             triangle gets the value of its provoking (last) vertex (GL 4.6 §13.6).
         discard: True if ``fs`` may call ``f.discard(mask)``.
-        compile: False (default) runs ``fs`` eagerly, one numpy call per operation.
-            "auto" runs it as one fused numba kernel (softgl.compile) when it traces, else
-            eagerly with one CompileFallbackWarning naming the operation and line; True
-            compiles or raises. The compiled path is used on the "numba" backend only.
-            It is opt-in because it is not yet faster than the eager path (see
-            benchmarks/bench_compile.py) and a first compile takes 10-45 s.
+        compile: "auto" (default) runs ``fs`` as one fused numba kernel (softgl.compile)
+            when it traces, else eagerly with one CompileFallbackWarning naming the
+            operation and line; True compiles or raises; False runs ``fs`` eagerly, one
+            numpy call per operation. The compiled path is used on the "numba" backend
+            only, and not for shaders that ``discard``. A new shader compiles in 2-10 s
+            (each new sampler state adds about 5 s, once per machine); kernels are cached
+            on disk, so later processes load them in milliseconds.
 
     Further options (such as compiling ``fs`` into a fused per-tile kernel, see draw.py)
     are keyword-only, so they can be added without breaking callers.
     """
 
-    def __init__(self, vertex, fragment, *, flat=(), discard: bool = False, compile=False):
+    def __init__(self, vertex, fragment, *, flat=(), discard: bool = False, compile="auto"):
         for name, fn in (("vertex", vertex), ("fragment", fragment)):
             if not callable(fn):
                 raise TypeError(f"{name}: expected a callable shader, got {type(fn).__name__}")

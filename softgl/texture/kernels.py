@@ -213,7 +213,9 @@ def _sample_level(data, offsets, sizes, ints, fs, face, level, s, t, linear):
     seamless = ints[I_CUBE] == 1 and ints[I_SEAMLESS] == 1
     i0, j0, a, b, taps = _level_plan(_texel_space(s, w), _texel_space(t, h), linear, seamless, w, h)
     w00, w10, w01, w11 = (one - a) * (one - b), a * (one - b), (one - a) * b, a * b
-    if not seamless:
+    # a seamless tap folds only off the face: a footprint inside it is a plain 2D one
+    inside = 0 <= i0 and i0 + taps // 4 < w and 0 <= j0 and j0 + taps // 4 < h
+    if not seamless or inside:
         image = face * ints[I_NLEVELS] + level
         r00, r10, r01, r11 = _wrapped_rows(i0, j0, w, h, ints[I_WS], ints[I_WT])
         t00 = _texel(data, offsets, fs, image, r00)

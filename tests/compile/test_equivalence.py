@@ -135,10 +135,19 @@ def test_fallback_runs_eagerly_with_one_warning():
                 indices=TRIS, uniforms=UNI)
 
 
-def test_shipped_scenes_run_eagerly_unless_asked():
+def test_shipped_scenes_render_through_the_compiled_path_by_default():
+    from softgl.scene import earth
     from softgl.scene.envmap_scene import EnvmapScene, build_frame
-    frame = build_frame(EnvmapScene(width=16, height=16, environment_size=16))
-    assert all(p.program.compiler is None for p in frame.passes)
+    from softgl.scene.frame import render_frame
+    frames = [build_frame(EnvmapScene(width=16, height=16, environment_size=16)),
+              earth.build_frame(earth.EarthScene(width=16, height=16))]
+    for frame in frames:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", CompileFallbackWarning)
+            render_frame(frame)
+        for p in frame.passes:
+            assert p.program.compile == "auto" and p.program.compiler.failed is None, p.name
+            assert "first_call_s" in p.program.compiler.stats, p.name      # the kernel ran
 
 
 def test_compile_false_never_traces():
