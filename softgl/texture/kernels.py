@@ -521,83 +521,89 @@ def _bilinear_fast(data, offsets, sizes, level, s, t, rs, rt):
             w00 * data[p00, 3] + w10 * data[p10, 3] + w01 * data[p01, 3] + w11 * data[p11, 3])
 
 
+@_inline
+def tex2d_grad_fast(data, offsets, sizes, ints, fs, s, t, dsdx, dtdx, dsdy, dtdy, bias, last_rho, last_log):
+    """:func:`tex2d_grad` specialised (see :func:`fast_2d_grad_applies`): a 2D texture,
+    REPEAT / CLAMP_TO_EDGE on both axes, max_anisotropy 1, exact log2, LINEAR magnification,
+    LINEAR or LINEAR_MIPMAP_LINEAR minification. Every lookup is bilinear (one tap, one or two
+    levels). The float32 operations are those of :func:`_scale_factor`, :func:`_log2`,
+    :func:`_final_lambda`, :func:`_mip_plan`, :func:`filtered` and :func:`_sample_level`, in
+    the same order, in line.
+
+    ``(last_rho, last_log)``: the rho and log2(rho) of an earlier lookup (NaN: none), reused
+    when rho repeats (derivatives are constant over a quad or an affine triangle): the same
+    float32 value, so the same lambda. Returns RGBA and the (rho, log2 rho) to pass on.
+    """
+    one, z = np.float32(1), np.float32(0)
+    base, q = ints[I_BASE], ints[I_Q]
+    wb, hb = np.float32(sizes[base, 0]), np.float32(sizes[base, 1])
+    # _scale_factor (aniso 1) and _log2 (exact)
+    dudx, dvdx, dudy, dvdy = dsdx * wb, dtdx * hb, dsdy * wb, dtdy * hb
+    px = np.float32(math.sqrt(dudx * dudx + dvdx * dvdx))
+    py = np.float32(math.sqrt(dudy * dudy + dvdy * dvdy))
+    rho = px if px > py else py
+    if rho == 0:
+        lam = np.float32(-math.inf)
+    elif rho < 0 or rho != rho:
+        lam = np.float32(np.nan)
+    elif rho == last_rho:
+        lam = last_log
+    else:
+        lam = np.float32(math.log2(np.float64(rho)))   # correctly rounded, as _log2
+        last_rho, last_log = rho, lam
+    # _final_lambda
+    if lam != lam:
+        lam = z
+    bb = fs[F_BIAS] + bias
+    bb = min(max(bb, np.float32(-MAX_TEXTURE_LOD_BIAS)), np.float32(MAX_TEXTURE_LOD_BIAS))
+    if bb != bb:
+        bb = z
+    lam = min(max(lam + bb, fs[F_MINLOD]), fs[F_MAXLOD])
+    # _mip_plan (the filter is LINEAR on both sides of the threshold)
+    d1, d2, frac = base, base, z
+    if ints[I_MIN] == LINEAR_MIPMAP_LINEAR and not (lam <= fs[F_C]):
+        if np.float32(base) + lam >= np.float32(q):
+            d1, d2 = q, q
+        else:
+            fl = np.float32(math.floor(min(max(lam, z), np.float32(q + 1))))
+            d1 = base + np.int64(fl)
+            d2 = d1 + 1
+            frac = lam - fl
+    # filtered / _sample_level (_texel_space: NaN reads as 0)
+    if s != s:
+        s = z
+    if t != t:
+        t = z
+    rs, rt = ints[I_WS] == REPEAT, ints[I_WT] == REPEAT
+    x0, x1, x2, x3 = _bilinear_fast(data, offsets, sizes, d1, s, t, rs, rt)
+    if d1 != d2:
+        y0, y1, y2, y3 = _bilinear_fast(data, offsets, sizes, d2, s, t, rs, rt)
+        gf = one - frac
+        x0, x1 = gf * x0 + frac * y0, gf * x1 + frac * y1
+        x2, x3 = gf * x2 + frac * y2, gf * x3 + frac * y3
+    return x0, x1, x2, x3, last_rho, last_log
+
+
 #: Lookups per serial run of :func:`_kernel_2d_grad_fast` (its prange goes over runs).
 _FAST_CHUNK = 512
 
 
 @njit_parallel
 def _kernel_2d_grad_fast(data, offsets, sizes, ints, fs, c, lods, g, bias, out):
-    """:func:`_kernel_2d_grad` specialised (see :func:`_fast_2d_grad_applies`): a 2D texture,
-    REPEAT / CLAMP_TO_EDGE on both axes, max_anisotropy 1, exact log2, LINEAR magnification,
-    LINEAR or LINEAR_MIPMAP_LINEAR minification. Every lookup is bilinear (one tap, one or two
-    levels). The float32 operations are those of :func:`_scale_factor`, :func:`_log2`,
-    :func:`_final_lambda`, :func:`_mip_plan`, :func:`filtered` and :func:`_sample_level`, in
-    the same order, in line."""
-    one, z = np.float32(1), np.float32(0)
-    base, q = ints[I_BASE], ints[I_Q]
-    trilinear = ints[I_MIN] == LINEAR_MIPMAP_LINEAR
-    rs, rt = ints[I_WS] == REPEAT, ints[I_WT] == REPEAT
-    min_lod, max_lod, lod_bias, thr = fs[F_MINLOD], fs[F_MAXLOD], fs[F_BIAS], fs[F_C]
-    bmin, bmax = np.float32(-MAX_TEXTURE_LOD_BIAS), np.float32(MAX_TEXTURE_LOD_BIAS)
-    fbase, fq, fq1 = np.float32(base), np.float32(q), np.float32(q + 1)
-    wb, hb = np.float32(sizes[base, 0]), np.float32(sizes[base, 1])
-    neg_inf, nan = np.float32(-math.inf), np.float32(np.nan)
+    """:func:`_kernel_2d_grad` for the states of :func:`fast_2d_grad_applies`: runs of
+    :func:`tex2d_grad_fast`, each passing its log2 on to the next."""
     n = c.shape[0]
     for chunk in prange((n + _FAST_CHUNK - 1) // _FAST_CHUNK):
-        # log2 of the previous rho, reused when rho repeats (derivatives are constant over a quad
-        # or an affine triangle): the same float32 value, so the same lambda
-        last_rho, last_log = nan, nan
+        last_rho, last_log = np.float32(np.nan), np.float32(np.nan)
         for kk in range(chunk * _FAST_CHUNK, min(n, (chunk + 1) * _FAST_CHUNK)):
             k = np.uint64(kk)                       # unsigned: no negative-index wraparound
-            # _scale_factor (aniso 1) and _log2 (exact)
-            dudx, dvdx, dudy, dvdy = g[k, 0] * wb, g[k, 1] * hb, g[k, 2] * wb, g[k, 3] * hb
-            px = np.float32(math.sqrt(dudx * dudx + dvdx * dvdx))
-            py = np.float32(math.sqrt(dudy * dudy + dvdy * dvdy))
-            rho = px if px > py else py
-            if rho == 0:
-                lam = neg_inf
-            elif rho < 0 or rho != rho:
-                lam = nan
-            elif rho == last_rho:
-                lam = last_log
-            else:
-                lam = np.float32(math.log2(np.float64(rho)))   # correctly rounded, as _log2
-                last_rho, last_log = rho, lam
-            # _final_lambda
-            if lam != lam:
-                lam = z
-            bb = lod_bias + bias[k]
-            bb = min(max(bb, bmin), bmax)
-            if bb != bb:
-                bb = z
-            lam = min(max(lam + bb, min_lod), max_lod)
-            # _mip_plan (the filter is LINEAR on both sides of the threshold)
-            d1, d2, frac = base, base, z
-            if trilinear and not (lam <= thr):
-                if fbase + lam >= fq:
-                    d1, d2 = q, q
-                else:
-                    fl = np.float32(math.floor(min(max(lam, z), fq1)))
-                    d1 = base + np.int64(fl)
-                    d2 = d1 + 1
-                    frac = lam - fl
-            # filtered / _sample_level (_texel_space: NaN reads as 0)
-            s, t = c[k, 0], c[k, 1]
-            if s != s:
-                s = z
-            if t != t:
-                t = z
-            x0, x1, x2, x3 = _bilinear_fast(data, offsets, sizes, d1, s, t, rs, rt)
-            if d1 != d2:
-                y0, y1, y2, y3 = _bilinear_fast(data, offsets, sizes, d2, s, t, rs, rt)
-                gf = one - frac
-                x0, x1 = gf * x0 + frac * y0, gf * x1 + frac * y1
-                x2, x3 = gf * x2 + frac * y2, gf * x3 + frac * y3
-            out[k, 0], out[k, 1], out[k, 2], out[k, 3] = x0, x1, x2, x3
+            out[k, 0], out[k, 1], out[k, 2], out[k, 3], last_rho, last_log = tex2d_grad_fast(
+                data, offsets, sizes, ints, fs, c[k, 0], c[k, 1], g[k, 0], g[k, 1], g[k, 2], g[k, 3],
+                bias[k], last_rho, last_log)
 
 
-def _fast_2d_grad_applies(ints) -> bool:
-    """Whether this sampler state is the one :func:`_kernel_2d_grad_fast` handles."""
+def fast_2d_grad_applies(ints) -> bool:
+    """Whether this sampler state is one :func:`tex2d_grad_fast` handles."""
     return (ints[I_CUBE] == 0 and ints[I_ANISO] <= 1 and ints[I_APPROX] == 0
             and ints[I_WS] in (REPEAT, CLAMP_TO_EDGE) and ints[I_WT] in (REPEAT, CLAMP_TO_EDGE)
             and ints[I_MAG] == LINEAR and ints[I_MIN] in (LINEAR, LINEAR_MIPMAP_LINEAR))
@@ -609,5 +615,5 @@ def sample_kernel(data, offsets, sizes, ints, fs, coords, lods, grads, bias, out
     explicit, cube = grads.shape[0] == 0, coords.shape[1] == 3
     kernel = ((_kernel_cube_lod if explicit else _kernel_cube_grad) if cube else
               (_kernel_2d_lod if explicit else
-               (_kernel_2d_grad_fast if _fast_2d_grad_applies(ints) else _kernel_2d_grad)))
+               (_kernel_2d_grad_fast if fast_2d_grad_applies(ints) else _kernel_2d_grad)))
     kernel(data, offsets, sizes, ints, fs, coords, lods, grads, bias, out)

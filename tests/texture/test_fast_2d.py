@@ -51,7 +51,7 @@ def _run_both(s, rows):
 @given(smp=fast_states, tex=st.sampled_from(range(len(TEXTURES))), rows=_lookups(40))
 def test_fast_kernel_matches_reference(smp, tex, rows):
     s = sg.sampler2D(TEXTURES[tex], smp)
-    assert kernels._fast_2d_grad_applies(s.state[0])
+    assert kernels.fast_2d_grad_applies(s.state[0])
     fast, ref = _run_both(s, rows)
     np.testing.assert_array_equal(fast, ref)
     assert np.array_equal(fast.view(np.uint32), ref.view(np.uint32))   # -0.0 vs 0.0 too
@@ -115,10 +115,10 @@ def test_grid_of_special_values():
                                   dict(min_filter="linear", wrap_t="clamp_to_border")])
 def test_other_states_take_the_generic_kernel(spec):
     s = sg.sampler2D(TEXTURES[0], sg.Sampler(**spec))
-    assert not kernels._fast_2d_grad_applies(s.state[0])
+    assert not kernels.fast_2d_grad_applies(s.state[0])
 
 
 def test_cube_never_takes_the_fast_kernel():
     cube = sg.TextureCube(_RNG.random((6, 8, 8, 3)).astype(np.float32), mipmaps=True)
     s = sg.samplerCube(cube, sg.Sampler(min_filter="linear_mipmap_linear"))
-    assert not kernels._fast_2d_grad_applies(s.state[0])
+    assert not kernels.fast_2d_grad_applies(s.state[0])
