@@ -524,24 +524,35 @@ def _bilinear_fast(data, offsets, sizes, level, s, t, rs, rt):
 @_inline
 def tex2d_grad_fast(data, offsets, sizes, ints, fs, s, t, dsdx, dtdx, dsdy, dtdy, bias, last_rho, last_log):
     """:func:`tex2d_grad` specialised (see :func:`fast_2d_grad_applies`): a 2D texture,
-    REPEAT / CLAMP_TO_EDGE on both axes, max_anisotropy 1, exact log2, LINEAR magnification,
-    LINEAR or LINEAR_MIPMAP_LINEAR minification. Every lookup is bilinear (one tap, one or two
+    REPEAT / CLAMP_TO_EDGE on both axes, exact log2, LINEAR magnification, LINEAR or
+    LINEAR_MIPMAP_LINEAR minification, any anisotropy. Every tap is bilinear (one or two
     levels). The float32 operations are those of :func:`_scale_factor`, :func:`_log2`,
-    :func:`_final_lambda`, :func:`_mip_plan`, :func:`filtered` and :func:`_sample_level`, in
-    the same order, in line.
+    :func:`_final_lambda`, :func:`_mip_plan`, :func:`_finish`, :func:`filtered` and
+    :func:`_sample_level`, in the same order, in line.
 
     ``(last_rho, last_log)``: the rho and log2(rho) of an earlier lookup (NaN: none), reused
     when rho repeats (derivatives are constant over a quad or an affine triangle): the same
     float32 value, so the same lambda. Returns RGBA and the (rho, log2 rho) to pass on.
     """
-    one, z = np.float32(1), np.float32(0)
+    one, z, half = np.float32(1), np.float32(0), np.float32(0.5)
     base, q = ints[I_BASE], ints[I_Q]
     wb, hb = np.float32(sizes[base, 0]), np.float32(sizes[base, 1])
-    # _scale_factor (aniso 1) and _log2 (exact)
+    # _scale_factor and _log2 (exact)
     dudx, dvdx, dudy, dvdy = dsdx * wb, dtdx * hb, dsdy * wb, dtdy * hb
     px = np.float32(math.sqrt(dudx * dudx + dvdx * dvdx))
     py = np.float32(math.sqrt(dudy * dudy + dvdy * dvdy))
-    rho = px if px > py else py
+    major_x = px > py
+    rho, pmin = (px, py) if major_x else (py, px)
+    taps = one
+    if ints[I_ANISO] > 1:
+        cap = np.float32(ints[I_ANISO])
+        if rho > 0:
+            ratio = np.float32(np.ceil(_div(rho, pmin)))
+            taps = cap if ratio > cap else ratio
+            if taps != taps:
+                taps = one
+        rho = rho / taps
+    ds, dt = (dsdx, dtdx) if major_x else (dsdy, dtdy)
     if rho == 0:
         lam = np.float32(-math.inf)
     elif rho < 0 or rho != rho:
@@ -569,19 +580,27 @@ def tex2d_grad_fast(data, offsets, sizes, ints, fs, s, t, dsdx, dtdx, dsdy, dtdy
             d1 = base + np.int64(fl)
             d2 = d1 + 1
             frac = lam - fl
-    # filtered / _sample_level (_texel_space: NaN reads as 0)
-    if s != s:
-        s = z
-    if t != t:
-        t = z
+    # _finish: ``taps`` samples along (ds, dt), each filtered / _sample_level
     rs, rt = ints[I_WS] == REPEAT, ints[I_WT] == REPEAT
-    x0, x1, x2, x3 = _bilinear_fast(data, offsets, sizes, d1, s, t, rs, rt)
-    if d1 != d2:
-        y0, y1, y2, y3 = _bilinear_fast(data, offsets, sizes, d2, s, t, rs, rt)
-        gf = one - frac
-        x0, x1 = gf * x0 + frac * y0, gf * x1 + frac * y1
-        x2, x3 = gf * x2 + frac * y2, gf * x3 + frac * y3
-    return x0, x1, x2, x3, last_rho, last_log
+    single = taps == one
+    a0 = a1 = a2 = a3 = z
+    for i in range(1, np.int64(taps) + 1):
+        off = np.float32(i) / (taps + one) - half
+        sk, tk = (s, t) if single else (s + off * ds, t + off * dt)
+        if sk != sk:                                    # _texel_space: NaN reads as 0
+            sk = z
+        if tk != tk:
+            tk = z
+        x0, x1, x2, x3 = _bilinear_fast(data, offsets, sizes, d1, sk, tk, rs, rt)
+        if d1 != d2:
+            y0, y1, y2, y3 = _bilinear_fast(data, offsets, sizes, d2, sk, tk, rs, rt)
+            gf = one - frac
+            x0, x1 = gf * x0 + frac * y0, gf * x1 + frac * y1
+            x2, x3 = gf * x2 + frac * y2, gf * x3 + frac * y3
+        if single:
+            return x0, x1, x2, x3, last_rho, last_log
+        a0, a1, a2, a3 = a0 + x0, a1 + x1, a2 + x2, a3 + x3
+    return a0 / taps, a1 / taps, a2 / taps, a3 / taps, last_rho, last_log
 
 
 #: Lookups per serial run of :func:`_kernel_2d_grad_fast` (its prange goes over runs).
@@ -604,7 +623,7 @@ def _kernel_2d_grad_fast(data, offsets, sizes, ints, fs, c, lods, g, bias, out):
 
 def fast_2d_grad_applies(ints) -> bool:
     """Whether this sampler state is one :func:`tex2d_grad_fast` handles."""
-    return (ints[I_CUBE] == 0 and ints[I_ANISO] <= 1 and ints[I_APPROX] == 0
+    return (ints[I_CUBE] == 0 and ints[I_APPROX] == 0
             and ints[I_WS] in (REPEAT, CLAMP_TO_EDGE) and ints[I_WT] in (REPEAT, CLAMP_TO_EDGE)
             and ints[I_MAG] == LINEAR and ints[I_MIN] in (LINEAR, LINEAR_MIPMAP_LINEAR))
 

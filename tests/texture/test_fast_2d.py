@@ -24,7 +24,8 @@ fast_states = st.builds(
     mag_filter=st.just("linear"),
     wrap_s=st.sampled_from(["repeat", "clamp_to_edge"]), wrap_t=st.sampled_from(["repeat", "clamp_to_edge"]),
     lod_bias=st.floats(-3, 3), base_level=st.sampled_from([0, 1]),
-    min_lod=st.sampled_from([-1000.0, 0.0, 0.5]), max_lod=st.sampled_from([1000.0, 2.0, 1.25]))
+    min_lod=st.sampled_from([-1000.0, 0.0, 0.5]), max_lod=st.sampled_from([1000.0, 2.0, 1.25]),
+    max_anisotropy=st.sampled_from([1.0, 1.0, 2.0, 4.0, 16.0]))
 
 
 def _lookups(n):
@@ -107,8 +108,7 @@ def test_grid_of_special_values():
                 assert np.isfinite(fast).all()
 
 
-@pytest.mark.parametrize("spec", [dict(min_filter="linear_mipmap_linear", max_anisotropy=2.0),
-                                  dict(min_filter="linear_mipmap_linear", approximate_lod=True),
+@pytest.mark.parametrize("spec", [dict(min_filter="linear_mipmap_linear", approximate_lod=True),
                                   dict(min_filter="nearest_mipmap_linear"),
                                   dict(min_filter="linear", mag_filter="nearest"),
                                   dict(min_filter="linear", wrap_s="mirrored_repeat"),
