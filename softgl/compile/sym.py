@@ -162,6 +162,9 @@ class Sym(Traced):
         self.ids = ids
 
     # ----- methods of numpy arrays that shaders use -----
+    def copy(self):
+        return Sym(self.g, self.ids.copy(), self.dt)
+
     def astype(self, dtype, copy=True):
         dt = code_of(dtype)
         return Sym(self.g, _map(lambda i: self.g.cast(i, dt), self.ids), dt)

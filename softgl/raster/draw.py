@@ -22,23 +22,20 @@ Two fragment orders, both GL's observable semantics:
 The backend (softgl.use_backend) picks rasterize_numba (default) or rasterize_reference,
 and the matching interpolation of fragments.py.
 
-Fusing a fragment shader into one numba kernel (a later ``Program(..., compile=True)``):
-the fast path already produces the buffer such a kernel consumes -- quad records
-``Quads(qx, qy, tri, mask)`` sorted tile-major with ``tile_start`` offsets, plus the
-per-triangle arrays of ``Triangles`` (edge functions, area, z, 1/w, vertex indices) and
-the vertex varying matrix ``smooth`` (N, C). A fused kernel would run ``prange`` over
-tiles and, per record, evaluate the four fragments' barycentrics (as
-fragments._interpolate does), run the compiled shader body on the 4-fragment quad in
-registers (so dFdx/dFdy are differences within the quad), and apply
-rasterize_numba._resolve's depth/blend step directly -- never materializing the (k, C)
-varying arrays or the (k, 4) colours. It would plug in at ``_shade`` below: where a
-program carries a compiled kernel, draw() hands it (tri, quads, smooth, uniforms as
-arrays) instead of building Fragments and calling ``fs``.
+Fused shaders: a program compiled by softgl.compile gets, at ``_shade``, the quad records
+``Quads(qx, qy, tri, mask)``, the per-triangle arrays of ``Triangles`` (edge functions,
+area, z, 1/w, vertex indices) and the vertex varying matrix ``smooth`` (N, C); its kernel
+interpolates the four fragments of each quad itself (as fragments._interpolate does) and
+returns colours and depth, so the (k, C) varying arrays are never built. Rasterization
+and shading are not fused per tile: measured (benchmarks/bench_compile.py, "rest"), the
+vertex stage, setup, rasterization and depth/resolve together take 4-10% of a compiled
+frame, so the quad records between the stages cost little.
 """
 from __future__ import annotations
 
 from types import SimpleNamespace
 
+import numba
 import numpy as np
 
 from ..glsl.derivatives import fragment_stage
@@ -68,9 +65,11 @@ def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, inter
     (False where the shader discarded), quad-major like ``quads``.
 
     A program compiled by softgl.compile (numba backend) shades all records in one fused
-    kernel instead; if its shader cannot be traced it falls back here, eagerly.
+    kernel instead; if its shader cannot be traced it falls back here, eagerly. With
+    NUMBA_DISABLE_JIT=1 a generated kernel would be a per-quad Python loop: eager instead.
     """
-    compiler = program.compiler if current_backend() == "numba" else None
+    fused = current_backend() == "numba" and not numba.config.DISABLE_JIT
+    compiler = program.compiler if fused else None
     if compiler is not None:
         prepared = compiler.prepare(vout, uniforms)
         if prepared is not None:

@@ -46,6 +46,18 @@ def test_arithmetic_shader_is_bit_identical():
     np.testing.assert_array_equal(zc, ze)
 
 
+def fs_copy(f, u):
+    c = f.v_col.copy()
+    c[:, 0] = 0.25                      # writes the copy only
+    return sg.vec4(c * f.v_col[:, 0:1], 1.0)
+
+
+def test_copy_is_a_new_array_when_compiled():
+    (ce, _), (cc, _), prog = draw_both(vs, fs_copy, ATTRS, UNI)
+    assert prog.compiler.failed is None
+    np.testing.assert_array_equal(cc, ce)
+
+
 def fs_transcendental(f, u):
     n = sg.normalize(f.v_n)
     e = sg.pow(sg.abs(n), 2.5) + sg.exp(-f.v_col) * sg.sin(f.v_col * 3.0) + sg.smoothstep(0.1, 0.9, f.v_col)
