@@ -522,19 +522,16 @@ def _bilinear_fast(data, offsets, sizes, level, s, t, rs, rt):
 
 
 @_inline
-def tex2d_grad_fast(data, offsets, sizes, ints, fs, s, t, dsdx, dtdx, dsdy, dtdy, bias, last_rho, last_log):
-    """:func:`tex2d_grad` specialised (see :func:`fast_2d_grad_applies`): a 2D texture,
-    REPEAT / CLAMP_TO_EDGE on both axes, exact log2, LINEAR magnification, LINEAR or
-    LINEAR_MIPMAP_LINEAR minification, any anisotropy. Every tap is bilinear (one or two
-    levels). The float32 operations are those of :func:`_scale_factor`, :func:`_log2`,
-    :func:`_final_lambda`, :func:`_mip_plan`, :func:`_finish`, :func:`filtered` and
-    :func:`_sample_level`, in the same order, in line.
+def _fast_lod_plan(sizes, ints, fs, dsdx, dtdx, dsdy, dtdy, bias, last_rho, last_log):
+    """The level plan of the fast lookups: :func:`_scale_factor`, :func:`_log2` (exact),
+    :func:`_final_lambda` and :func:`_mip_plan` for LINEAR on both sides of the threshold,
+    in line. Returns (d1, d2, frac, taps, ds, dt, last_rho, last_log).
 
     ``(last_rho, last_log)``: the rho and log2(rho) of an earlier lookup (NaN: none), reused
     when rho repeats (derivatives are constant over a quad or an affine triangle): the same
-    float32 value, so the same lambda. Returns RGBA and the (rho, log2 rho) to pass on.
+    float32 value, so the same lambda.
     """
-    one, z, half = np.float32(1), np.float32(0), np.float32(0.5)
+    one, z = np.float32(1), np.float32(0)
     base, q = ints[I_BASE], ints[I_Q]
     wb, hb = np.float32(sizes[base, 0]), np.float32(sizes[base, 1])
     # _scale_factor and _log2 (exact)
@@ -580,6 +577,21 @@ def tex2d_grad_fast(data, offsets, sizes, ints, fs, s, t, dsdx, dtdx, dsdy, dtdy
             d1 = base + np.int64(fl)
             d2 = d1 + 1
             frac = lam - fl
+    return d1, d2, frac, taps, ds, dt, last_rho, last_log
+
+
+@_inline
+def tex2d_grad_fast(data, offsets, sizes, ints, fs, s, t, dsdx, dtdx, dsdy, dtdy, bias, last_rho, last_log):
+    """:func:`tex2d_grad` specialised (see :func:`fast_2d_grad_applies`): a 2D texture,
+    REPEAT / CLAMP_TO_EDGE on both axes, exact log2, LINEAR magnification, LINEAR or
+    LINEAR_MIPMAP_LINEAR minification, any anisotropy. Every tap is bilinear (one or two
+    levels). The float32 operations are those of :func:`_finish`, :func:`filtered` and
+    :func:`_sample_level`, in the same order, in line; the level plan is
+    :func:`_fast_lod_plan`'s. Returns RGBA and the (rho, log2 rho) to pass on.
+    """
+    one, z, half = np.float32(1), np.float32(0), np.float32(0.5)
+    d1, d2, frac, taps, ds, dt, last_rho, last_log = _fast_lod_plan(
+        sizes, ints, fs, dsdx, dtdx, dsdy, dtdy, bias, last_rho, last_log)
     # _finish: ``taps`` samples along (ds, dt), each filtered / _sample_level
     rs, rt = ints[I_WS] == REPEAT, ints[I_WT] == REPEAT
     single = taps == one
@@ -601,6 +613,50 @@ def tex2d_grad_fast(data, offsets, sizes, ints, fs, s, t, dsdx, dtdx, dsdy, dtdy
             return x0, x1, x2, x3, last_rho, last_log
         a0, a1, a2, a3 = a0 + x0, a1 + x1, a2 + x2, a3 + x3
     return a0 / taps, a1 / taps, a2 / taps, a3 / taps, last_rho, last_log
+
+
+@_inline
+def cube_grad_fast(data, offsets, sizes, ints, fs, r0, r1, r2, x0, x1, x2, y0, y1, y2, bias):
+    """:func:`cube_grad` specialised (see :func:`fast_cube_grad_applies`): a seamless cube,
+    exact log2, LINEAR magnification, LINEAR or LINEAR_MIPMAP_LINEAR minification, any
+    anisotropy. The level plan is :func:`_fast_lod_plan`'s; the taps are :func:`_finish`'s
+    and :func:`filtered`'s, in the same order, each level by :func:`_sample_level`."""
+    one, z, half = np.float32(1), np.float32(0), np.float32(0.5)
+    nan = np.float32(np.nan)
+    face, ama, qs, qt, s, t = _cube_st(r0, r1, r2)
+    dsdx, dtdx = _cube_d(face, ama, qs, qt, x0, x1, x2)
+    dsdy, dtdy = _cube_d(face, ama, qs, qt, y0, y1, y2)
+    d1, d2, frac, taps, ds, dt, _, _ = _fast_lod_plan(sizes, ints, fs, dsdx, dtdx, dsdy, dtdy, bias, nan, nan)
+    single = taps == one
+    a0 = a1 = a2 = a3 = z
+    for i in range(1, np.int64(taps) + 1):
+        off = np.float32(i) / (taps + one) - half
+        sk, tk = (s, t) if single else (s + off * ds, t + off * dt)
+        c0, c1, c2, c3 = _sample_level(data, offsets, sizes, ints, fs, face, d1, sk, tk, True)
+        if d1 != d2:
+            e0, e1, e2, e3 = _sample_level(data, offsets, sizes, ints, fs, face, d2, sk, tk, True)
+            gf = one - frac
+            c0, c1 = gf * c0 + frac * e0, gf * c1 + frac * e1
+            c2, c3 = gf * c2 + frac * e2, gf * c3 + frac * e3
+        if single:
+            return c0, c1, c2, c3
+        a0, a1, a2, a3 = a0 + c0, a1 + c1, a2 + c2, a3 + c3
+    return a0 / taps, a1 / taps, a2 / taps, a3 / taps
+
+
+@njit_parallel
+def _kernel_cube_grad_fast(data, offsets, sizes, ints, fs, c, lods, g, bias, out):
+    """:func:`_kernel_cube_grad` for the states of :func:`fast_cube_grad_applies`."""
+    for k in prange(c.shape[0]):
+        out[k, 0], out[k, 1], out[k, 2], out[k, 3] = cube_grad_fast(
+            data, offsets, sizes, ints, fs, c[k, 0], c[k, 1], c[k, 2], g[k, 0], g[k, 1], g[k, 2],
+            g[k, 3], g[k, 4], g[k, 5], bias[k])
+
+
+def fast_cube_grad_applies(ints) -> bool:
+    """Whether this sampler state is one :func:`cube_grad_fast` handles."""
+    return (ints[I_CUBE] == 1 and ints[I_SEAMLESS] == 1 and ints[I_APPROX] == 0
+            and ints[I_MAG] == LINEAR and ints[I_MIN] in (LINEAR, LINEAR_MIPMAP_LINEAR))
 
 
 #: Lookups per serial run of :func:`_kernel_2d_grad_fast` (its prange goes over runs).
@@ -632,7 +688,8 @@ def sample_kernel(data, offsets, sizes, ints, fs, coords, lods, grads, bias, out
     """Every lookup of ``filter_reference.sample`` into ``out``; grads (n, 2 dim) = [dPdx, dPdy],
     or (0, 0) for explicit lods. Runs the kernel of this call's kind (2D or cube, lod or grad)."""
     explicit, cube = grads.shape[0] == 0, coords.shape[1] == 3
-    kernel = ((_kernel_cube_lod if explicit else _kernel_cube_grad) if cube else
+    kernel = ((_kernel_cube_lod if explicit else
+               (_kernel_cube_grad_fast if fast_cube_grad_applies(ints) else _kernel_cube_grad)) if cube else
               (_kernel_2d_lod if explicit else
                (_kernel_2d_grad_fast if fast_2d_grad_applies(ints) else _kernel_2d_grad)))
     kernel(data, offsets, sizes, ints, fs, coords, lods, grads, bias, out)
