@@ -350,9 +350,9 @@ def _cube_d(face, ama, qs, qt, g0, g1, g2):
 
 
 @njit
-def _scale_factor(wb, hb, aniso, approximate, dsdx, dtdx, dsdy, dtdy):
-    """(lambda_base, taps, ds, dt) from the (s, t) derivatives and the base level's size
-    (eq. 8.7-8.9, anisotropy)."""
+def _footprint(wb, hb, aniso, dsdx, dtdx, dsdy, dtdy):
+    """(rho, taps, ds, dt) from the (s, t) derivatives and the base level's size (eq. 8.7-8.9
+    and anisotropy: ``taps`` samples along the major axis (ds, dt), rho of each one)."""
     one = np.float32(1)
     dudx, dvdx, dudy, dvdy = dsdx * wb, dtdx * hb, dsdy * wb, dtdy * hb
     px = np.float32(math.sqrt(dudx * dudx + dvdx * dvdx))
@@ -369,6 +369,13 @@ def _scale_factor(wb, hb, aniso, approximate, dsdx, dtdx, dsdy, dtdy):
                 taps = one
         rho = pmax / taps
     ds, dt = (dsdx, dtdx) if major_x else (dsdy, dtdy)
+    return rho, taps, ds, dt
+
+
+@njit
+def _scale_factor(wb, hb, aniso, approximate, dsdx, dtdx, dsdy, dtdy):
+    """(lambda_base, taps, ds, dt): :func:`_footprint` and log2 of its rho."""
+    rho, taps, ds, dt = _footprint(wb, hb, aniso, dsdx, dtdx, dsdy, dtdy)
     return _log2(rho, approximate), taps, ds, dt
 
 
@@ -531,25 +538,11 @@ def _fast_lod_plan(sizes, ints, fs, dsdx, dtdx, dsdy, dtdy, bias, last_rho, last
     when rho repeats (derivatives are constant over a quad or an affine triangle): the same
     float32 value, so the same lambda.
     """
-    one, z = np.float32(1), np.float32(0)
+    z = np.float32(0)
     base, q = ints[I_BASE], ints[I_Q]
-    wb, hb = np.float32(sizes[base, 0]), np.float32(sizes[base, 1])
-    # _scale_factor and _log2 (exact)
-    dudx, dvdx, dudy, dvdy = dsdx * wb, dtdx * hb, dsdy * wb, dtdy * hb
-    px = np.float32(math.sqrt(dudx * dudx + dvdx * dvdx))
-    py = np.float32(math.sqrt(dudy * dudy + dvdy * dvdy))
-    major_x = px > py
-    rho, pmin = (px, py) if major_x else (py, px)
-    taps = one
-    if ints[I_ANISO] > 1:
-        cap = np.float32(ints[I_ANISO])
-        if rho > 0:
-            ratio = np.float32(np.ceil(_div(rho, pmin)))
-            taps = cap if ratio > cap else ratio
-            if taps != taps:
-                taps = one
-        rho = rho / taps
-    ds, dt = (dsdx, dtdx) if major_x else (dsdy, dtdy)
+    # _scale_factor, with _log2 (exact) of a repeated rho reused
+    rho, taps, ds, dt = _footprint(np.float32(sizes[base, 0]), np.float32(sizes[base, 1]), ints[I_ANISO],
+                                   dsdx, dtdx, dsdy, dtdy)
     if rho == 0:
         lam = np.float32(-math.inf)
     elif rho < 0 or rho != rho:
@@ -559,14 +552,7 @@ def _fast_lod_plan(sizes, ints, fs, dsdx, dtdx, dsdy, dtdy, bias, last_rho, last
     else:
         lam = np.float32(math.log2(np.float64(rho)))   # correctly rounded, as _log2
         last_rho, last_log = rho, lam
-    # _final_lambda
-    if lam != lam:
-        lam = z
-    bb = fs[F_BIAS] + bias
-    bb = min(max(bb, np.float32(-MAX_TEXTURE_LOD_BIAS)), np.float32(MAX_TEXTURE_LOD_BIAS))
-    if bb != bb:
-        bb = z
-    lam = min(max(lam + bb, fs[F_MINLOD]), fs[F_MAXLOD])
+    lam = _final_lambda(fs, lam, bias)
     # _mip_plan (the filter is LINEAR on both sides of the threshold)
     d1, d2, frac = base, base, z
     if ints[I_MIN] == LINEAR_MIPMAP_LINEAR and not (lam <= fs[F_C]):

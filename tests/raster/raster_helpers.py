@@ -4,15 +4,16 @@ import numpy as np
 import softgl as sg
 
 
-def passthrough(flat=(), discard=False, fs=None):
+def passthrough(flat=(), discard=False, fs=None, compile="auto"):
     """Program whose vs forwards a_pos and every other attribute a_X as varying v_X and
-    whose fs (default) returns v_color."""
+    whose fs (default) returns v_color. ``compile=False`` for a shader that records the
+    arrays it is given (a compiled shader is traced once, with symbolic arrays)."""
     def vs(v, u):
         out = {"gl_Position": v.a_pos}
         out.update({"v_" + k[2:]: a for k, a in vars(v).items() if k != "a_pos"})
         return out
     return sg.Program(vertex=vs, fragment=fs or (lambda f, u: f.v_color), flat=flat,
-                      discard=discard)
+                      discard=discard, compile=compile)
 
 
 def render(pos, width, height, backend="numba", indices=None, program=None, clear=None,

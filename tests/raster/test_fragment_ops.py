@@ -64,7 +64,7 @@ def test_early_depth_test_shades_only_winning_quads(backend):
         return f.v_color
     order = np.array([[4, 5, 6], [4, 6, 7], [0, 1, 2], [0, 2, 3]])  # far first, then near
     fb = render(POS, 8, 4, backend, indices=order, attrs={"a_color": COLOR},
-                program=passthrough(fs=fs))
+                program=passthrough(fs=fs, compile=False))
     assert (fb.color[..., 0] == 1).all()
     assert len(shaded) == 1 and (shaded[0] == 1).all()
     # Helpers included, every shaded quad is whole; the diagonal's quads are shaded twice.

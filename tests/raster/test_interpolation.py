@@ -44,7 +44,7 @@ def test_perspective_correct_against_ray_plane_intersection(backend):
     # (non-perspective) interpolation would be off by ~0.1.
     assert err < 1e-3
     # gl_FragCoord.w = 1 / w_clip = 1 / -z_eye for this projection.
-    prog = passthrough(fs=lambda f, u: np.repeat(f.gl_FragCoord[:, 3:4], 4, 1))
+    prog = passthrough(fs=lambda f, u: sg.vec4(f.gl_FragCoord[:, 3:4]))
     fb2 = render(_clip(eye), W, H, backend, indices=[[0, 1, 2], [0, 2, 3]], program=prog,
                  attrs={"a_eye": eye})
     np.testing.assert_allclose(fb2.color[..., 0][covered], 1 / -expected[..., 2][covered],
@@ -96,7 +96,7 @@ def test_derivatives_of_an_affine_function_are_exact(backend):
         seen.append(len(f.v_value))
         return sg.vec4(sg.dFdx(f.v_value), sg.dFdy(f.v_value), sg.dFdx(f.gl_FragCoord[:, :2]))
 
-    fb = render(pos, 10, 8, backend, program=passthrough(fs=fs), attrs={"a_value": value})
+    fb = render(pos, 10, 8, backend, program=passthrough(fs=fs, compile=False), attrs={"a_value": value})
     np.testing.assert_allclose(fb.color[..., 0], a * 2 / 10, rtol=1e-5)
     np.testing.assert_allclose(fb.color[..., 1], b * 2 / 8, rtol=1e-5)
     np.testing.assert_array_equal(fb.color[..., 2:], np.broadcast_to([1.0, 0.0], (8, 10, 2)))
