@@ -18,6 +18,8 @@ of functions compiled per sampler state (softgl.compile.lookups).
 """
 from __future__ import annotations
 
+from ..texture.kernels import I_NLEVELS, I_Q
+
 _INFIX = {"add": "+", "sub": "-", "mul": "*", "div": "/", "lt": "<", "le": "<=", "gt": ">",
           "ge": ">=", "eq": "==", "ne": "!=", "xor": "!="}
 _CALL = {"sqrt": "np.sqrt", "exp": "np.exp", "exp2": "np.exp2", "log": "np.log", "log2": "np.log2",
@@ -173,7 +175,8 @@ def generate(nodes: list, outputs: list[int], sampler_states: list, n_params=(0,
     for slot, fn in sorted(used_lookups):
         ints, floats = sampler_states[slot]
         fl = ", ".join(repr(float(v)) for v in floats)
-        lines_mod.append(f"L{slot}_{fn} = lookup_function({fn!r}, {[int(v) for v in ints]!r}, [{fl}])")
+        ints = [0 if k in (I_Q, I_NLEVELS) else int(v) for k, v in enumerate(ints)]  # run time (lookups.py)
+        lines_mod.append(f"L{slot}_{fn} = lookup_function({fn!r}, {ints!r}, [{fl}])")
     args = (["qx", "qy", "qtri", "vert", "edge", "area2", "zs", "inv_w", "front", "smooth", "flat",
              "prov", "P4", "P8"] + samp_args + ["color", "zout", "counts"])
     # Per quad, values that cross a level (inputs and exports) live in ``val[fragment, slot]``

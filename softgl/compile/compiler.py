@@ -227,7 +227,7 @@ class FragmentCompiler:
         else:
             prov = np.zeros(len(tri), np.int64)
             flat = np.zeros((1, 1), np.float32)
-        samp = [runtime.texture_pointers(s.texture) for s in g.samplers]
+        samp = [runtime.sampler_pointers(s) for s in g.samplers]
         p4 = np.asarray(g.params[F4], np.float32)
         p8 = np.asarray(g.params[F8], np.float64)
         started = time.perf_counter()
