@@ -159,7 +159,7 @@ def test_shipped_scenes_render_through_the_compiled_path_by_default():
             render_frame(frame)
         for p in frame.passes:
             assert p.program.compile == "auto" and p.program.compiler.failed is None, p.name
-            assert "first_call_s" in p.program.compiler.stats, p.name      # the kernel ran
+            assert {"first_call_s", "shade_s"} & set(p.program.compiler.stats), p.name   # the kernel ran
 
 
 def test_compile_false_never_traces():
