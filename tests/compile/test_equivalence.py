@@ -191,3 +191,24 @@ def test_earth_scene_compiled_matches_eager():
                 assert p.program.compiler.failed is None, p.program.compiler.failed
     np.testing.assert_allclose(images[1], images[0], rtol=1e-5, atol=1e-5)
     assert counts[0] == counts[1]
+
+
+def test_an_unwritable_kernel_cache_falls_back_to_eager(tmp_path, monkeypatch):
+    """A cache folder that cannot be made: the draw completes eagerly, with one warning."""
+    blocker = tmp_path / "not_a_folder"
+    blocker.write_text("")
+    monkeypatch.setenv("SOFTGL_CACHE", str(blocker / "kernels"))
+
+    def fs_cache(f, u):                   # a shader no other test compiles, so nothing is loaded yet
+        return sg.vec4(f.v_col * 0.375 + 0.0625, 1.0)
+
+    ref = sg.Framebuffer(16, 16)
+    sg.draw(ref, sg.Program(vs, fs_cache, compile=False), attributes=ATTRS, indices=TRIS, uniforms=UNI)
+    prog = sg.Program(vs, fs_cache)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        fb = sg.Framebuffer(16, 16)
+        sg.draw(fb, prog, attributes=ATTRS, indices=TRIS, uniforms=UNI)
+    msgs = [str(w.message) for w in caught if issubclass(w.category, CompileFallbackWarning)]
+    assert len(msgs) == 1 and "internal error generating the kernel" in msgs[0]
+    np.testing.assert_array_equal(fb.color, ref.color)
