@@ -71,7 +71,8 @@ class EnvmapScene:
 
 
 def build_frame(scene: EnvmapScene) -> Frame:
-    """The draws of the scene: the skybox (a full-screen triangle), then the object."""
+    """The draws of the scene: the object, then the skybox (a full-screen triangle at the far
+    plane, depth-tested, so only the sky that shows is shaded)."""
     scene.validate()
     environment = sg.samplerCube(sg.TextureCube(environments.load_cube(scene.environment, scene.environment_size),
                                                 mipmaps=True), TRILINEAR)
@@ -87,10 +88,6 @@ def build_frame(scene: EnvmapScene) -> Frame:
                     fresnel_scale=np.float32(scene.fresnel_scale),
                     fresnel_power=np.float32(scene.fresnel_power))
     passes = []
-    if "skybox" in scene.effects:
-        passes.append(Pass("skybox", sg.Program(vertex=shader.skybox_vertex, fragment=shader.skybox_fragment),
-                           "envmap", ("VERTEX_SKYBOX", "FRAGMENT_SKYBOX"), {"a_ndc": FULLSCREEN},
-                           depth_test=False))
     object_effects = sorted(set(scene.effects) - {"skybox"})
     if object_effects:
         obj = scene.load_mesh()
@@ -99,6 +96,10 @@ def build_frame(scene: EnvmapScene) -> Frame:
                            "envmap", ("VERTEX_OBJECT", "FRAGMENT_OBJECT"),
                            {"a_position": obj.positions, "a_normal": obj.normals}, obj.indices,
                            cull_face="back", effect_defines=tuple(f"EFFECT_{e.upper()}" for e in object_effects)))
+    if "skybox" in scene.effects:
+        # last, at the far plane: the early depth test skips the sky behind the object
+        passes.append(Pass("skybox", sg.Program(vertex=shader.skybox_vertex, fragment=shader.skybox_fragment),
+                           "envmap", ("VERTEX_SKYBOX", "FRAGMENT_SKYBOX"), {"a_ndc": FULLSCREEN}))
     return Frame(scene.width, scene.height, uniforms, passes)
 
 

@@ -13,9 +13,19 @@ def _envmap(**options):
 
 def test_skybox_alone_samples_once_per_shaded_fragment():
     scene, color = _envmap(effects=("skybox",))
-    # One full-screen pass, no depth test: every pixel is one fragment of whole quads.
+    # One full-screen pass over an empty depth buffer: every pixel is one fragment of whole quads.
     assert scene.stats["lookups"]["environment"] == 48 * 48
     assert np.isfinite(color).all()
+
+
+def test_the_sky_behind_the_object_is_not_shaded():
+    mirror, object_only = _envmap(effects=("reflect",))
+    both, _ = _envmap(effects=("skybox", "reflect"))
+    sky_lookups = both.stats["lookups"]["environment"] - mirror.stats["lookups"]["environment"]
+    sky_pixels = int(np.all(object_only == [0, 0, 0, 1], axis=-1).sum())   # the clear colour shows
+    # the skybox comes last, at the far plane: every visible sky pixel is shaded, and only
+    # the quads that have one (far fewer than the 48 x 48 of a sky drawn first)
+    assert 0 < sky_pixels <= sky_lookups < (sky_pixels + 48 * 48) // 2
 
 
 def test_no_effect_means_no_lookup_and_no_pass():
