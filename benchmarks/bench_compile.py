@@ -2,8 +2,9 @@
 
     python benchmarks/bench_compile.py [--scene envmap|earth] [--size 1024] [--repeats 3]
 
-Prints frame times and ratios to llvmpipe, the breakdown of each pass (fragment shading
-vs the rest: vertex stage, setup, rasterization, depth/resolve), what sampling costs
+Prints frame times (medians of rounds that interleave eager, compiled and llvmpipe, so a
+drift in machine speed hits all alike) and ratios to llvmpipe, the breakdown of each pass
+(fragment shading vs the rest: vertex stage, setup, rasterization, depth/resolve), what sampling costs
 inside the compiled shading (the same kernels with every lookup replaced by a constant),
 the image difference between the paths, and the compile times: the first compile into
 an empty cache folder and the cached load in a fresh process (both in subprocesses).
@@ -57,26 +58,20 @@ def make_frame(name, scene, mode):
     return frame
 
 
-def time_frame(frame, repeats):
-    render_frame(frame)                      # warm-up: compiles / loads kernels
-    runs = []
-    for _ in range(repeats):
-        for p in frame.passes:
-            if isinstance(p.program.fragment, _Timed):
-                p.program.fragment.seconds = 0.0
-        t = time.perf_counter()
-        img = render_frame(frame)
-        total = time.perf_counter() - t
-        row = {"total": total}
-        for p in frame.passes:
-            c = p.program._compiler
-            shade = (c.stats.get("shade_s") if c is not None and c.failed is None else
-                     p.program.fragment.seconds if isinstance(p.program.fragment, _Timed) else float("nan"))
-            row[p.name] = (frame.timings[p.name], shade)
-        runs.append(row)
-    best = min(runs, key=lambda r: r["total"])
-    best["median"] = statistics.median(r["total"] for r in runs)
-    return img, best
+def time_frame(frame):
+    """One timed render: the image and {"total": s, pass: (pass s, shading s)}."""
+    for p in frame.passes:
+        if isinstance(p.program.fragment, _Timed):
+            p.program.fragment.seconds = 0.0
+    t = time.perf_counter()
+    img = render_frame(frame)
+    row = {"total": time.perf_counter() - t}
+    for p in frame.passes:
+        c = p.program._compiler
+        shade = (c.stats.get("shade_s") if c is not None and c.failed is None else
+                 p.program.fragment.seconds if isinstance(p.program.fragment, _Timed) else float("nan"))
+        row[p.name] = (frame.timings[p.name], shade)
+    return img, row
 
 
 def compile_probe(name, size):
@@ -120,23 +115,39 @@ def main():
                   f"{first[name]['lookups']} lookups, trace {first[name]['trace_s'] * 1e3:.1f} ms")
 
     frames = {m: make_frame(args.scene, scene, m) for m in ("eager", "compiled", "no sampling")}
-    results = {m: time_frame(f, args.repeats) for m, f in frames.items()}
-
     from softgl.testing import llvmpipe
     ok, why = llvmpipe.available()
-    gl_time = None
+    lf = None
     if ok:
         from softgl.testing.llvmpipe_frame import LlvmpipeFrame, psnr
         lf = LlvmpipeFrame(frames["compiled"])
         gl_img = lf.render()
-        gl_time = lf.time(repeats=max(args.repeats, 3))["median"]
-        print(f"llvmpipe   frame {gl_time:.3f} s (median)")
     else:
         print(f"llvmpipe unavailable: {why}")
+    for f in frames.values():
+        render_frame(f)                      # warm-up: compiles / loads kernels
+    # rounds interleave the paths and llvmpipe, so a drift in machine speed hits them alike
+    runs = {m: [] for m in frames}
+    gl_runs = []
+    for _ in range(args.repeats):
+        for m, f in frames.items():
+            runs[m].append(time_frame(f))
+        if lf is not None:
+            t = time.perf_counter()
+            lf.render()
+            gl_runs.append(time.perf_counter() - t)
+    results = {}
+    for m, rs in runs.items():
+        img, best = min(rs, key=lambda r: r[1]["total"])
+        best["median"] = statistics.median(r[1]["total"] for r in rs)
+        results[m] = (img, best)
+    gl_time = statistics.median(gl_runs) if gl_runs else None
+    if gl_time:
+        print(f"llvmpipe   frame {gl_time:.3f} s (median of {len(gl_runs)}, min {min(gl_runs):.3f})")
     for m, (img, r) in results.items():
         if m == "no sampling":
             continue
-        ratio = f"  {r['total'] / gl_time:.2f}x llvmpipe" if gl_time else ""
+        ratio = f"  {r['median'] / gl_time:.2f}x llvmpipe (medians)" if gl_time else ""
         parts = "; ".join(f"{k} {v[0]:.3f} s (shading {v[1]:.3f} s, rest {v[0] - v[1]:.3f} s)"
                           for k, v in r.items() if isinstance(v, tuple))
         print(f"{m:9s}  frame {r['total']:.3f} s (best of {args.repeats}, median {r['median']:.3f}){ratio}\n"
@@ -152,7 +163,7 @@ def main():
     if ok:
         print(f"PSNR vs llvmpipe: eager {psnr(a, gl_img):.1f} dB, compiled {psnr(b, gl_img):.1f} dB")
     if gl_time:
-        e, c = results["eager"][1]["total"], results["compiled"][1]["total"]
+        e, c = results["eager"][1]["median"], results["compiled"][1]["median"]
         print(f"speed-up compiled over eager {e / c:.2f}x; compiled/llvmpipe {c / gl_time:.2f}x "
               f"(target <= 1.0x)")
 
