@@ -3,7 +3,8 @@
     python benchmarks/bench_compile.py [--scene envmap|earth] [--size 1024] [--repeats 3]
 
 Prints frame times (medians of rounds that interleave eager, compiled and llvmpipe, so a
-drift in machine speed hits all alike) and ratios to llvmpipe, the breakdown of each pass
+drift in machine speed hits all alike; in its turn each renders twice, the second timed)
+and ratios to llvmpipe, the breakdown of each pass
 (fragment shading vs the rest: vertex stage, setup, rasterization, depth/resolve), what sampling costs
 inside the compiled shading (the same kernels with every lookup replaced by a constant),
 the image difference between the paths, and the compile times: the first compile into
@@ -126,13 +127,16 @@ def main():
         print(f"llvmpipe unavailable: {why}")
     for f in frames.values():
         render_frame(f)                      # warm-up: compiles / loads kernels
-    # rounds interleave the paths and llvmpipe, so a drift in machine speed hits them alike
+    # rounds interleave the paths and llvmpipe, so a drift in machine speed hits them alike;
+    # each renders twice in its turn and the second render is timed, so each runs warm
     runs = {m: [] for m in frames}
     gl_runs = []
     for _ in range(args.repeats):
         for m, f in frames.items():
+            render_frame(f)
             runs[m].append(time_frame(f))
         if lf is not None:
+            lf.render()
             t = time.perf_counter()
             lf.render()
             gl_runs.append(time.perf_counter() - t)
