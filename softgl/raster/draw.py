@@ -28,7 +28,7 @@ area, z, 1/w, vertex indices) and the vertex varying matrix ``smooth`` (N, C); i
 interpolates the four fragments of each quad itself (as fragments._interpolate does) and
 returns colours and depth, so the (k, C) varying arrays are never built. Rasterization
 and shading are not fused per tile: measured (benchmarks/bench_compile.py, "rest"), the
-vertex stage, setup, rasterization and depth/resolve together take 4-10% of a compiled
+vertex stage, setup, rasterization and depth/resolve together take 10-15% of a compiled
 frame, so the quad records between the stages cost little.
 """
 from __future__ import annotations
