@@ -135,7 +135,7 @@ def load_module(src: str, prefix: str):
     return mod
 
 
-_POOL: list = []
+_POOLS: dict = {}                     # thread count -> ThreadPoolExecutor
 
 
 def run_chunks(kernel, start: int, n: int, args: tuple):
@@ -149,11 +149,11 @@ def run_chunks(kernel, start: int, n: int, args: tuple):
     if threads == 1 or n - start < 256:
         kernel(start, n, *args)
         return
-    if not _POOL or _POOL[0]._max_workers != threads:
+    if threads not in _POOLS:
         from concurrent.futures import ThreadPoolExecutor
-        _POOL[:] = [ThreadPoolExecutor(threads, thread_name_prefix="softgl-shade")]
+        _POOLS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="softgl-shade")
     step = -(-(n - start) // (8 * threads))
-    jobs = [_POOL[0].submit(kernel, lo, min(n, lo + step), *args) for lo in range(start, n, step)]
+    jobs = [_POOLS[threads].submit(kernel, lo, min(n, lo + step), *args) for lo in range(start, n, step)]
     for job in jobs:
         job.result()
 

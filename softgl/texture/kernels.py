@@ -17,10 +17,12 @@ threads contend on. So the work splits in two:
   inlined once per caller (taps, levels and anisotropic samples are loops), which keeps
   the first compile short.
 
-``sample_kernel`` picks one of four parallel kernels (2D or cube, explicit lod or
-derivatives) per call. The per-lookup functions ``tex2d_lod``, ``tex2d_grad``, ``cube_lod``
-and ``cube_grad`` (RGBA 4-tuples) are what those kernels run per element, and what compiled
-shaders can call.
+``sample_kernel`` picks the parallel kernel of a call (2D or cube, explicit lod or
+derivatives, and the specialised 2D and seamless-cube gradient kernels where the sampler
+state allows). The per-lookup functions ``tex2d_lod``, ``tex2d_grad``, ``cube_lod`` and
+``cube_grad`` and the specialised ``tex2d_grad_fast`` and ``cube_grad_fast`` (RGBA
+4-tuples) are what those kernels run per element, and what compiled shaders call
+(softgl.compile.lookups).
 """
 from __future__ import annotations
 
@@ -276,15 +278,6 @@ def filtered(data, offsets, sizes, ints, fs, face, s, t, lam):
         tau = x if n == 0 else (g * tau[0] + frac * x[0], g * tau[1] + frac * x[1],
                                 g * tau[2] + frac * x[2], g * tau[3] + frac * x[3])
     return tau
-
-
-@njit
-def _filtered(data, offsets, sizes, ints, fs, face, s, t, lam, out):
-    """out += :func:`filtered`, with the state as arrays (the form softgl.compile.runtime calls)."""
-    st_ints, st_fs = _state(ints, fs)
-    tau = filtered(data, offsets, sizes, st_ints, st_fs, face, s, t, lam)
-    for c in range(4):
-        out[c] += tau[c]
 
 
 @njit
