@@ -1,0 +1,281 @@
+"""GLSL source -> softgl Program: compile each stage, link them, run them over arrays.
+
+``glsl_program(vertex=..., fragment=...)`` returns the same ``softgl.Program`` a Python
+shader makes: its vertex and fragment callables set up the translated shader's globals
+from the draw's attributes, varyings and uniforms (by GLSL name), run ``main`` over all
+invocations at once, and hand back ``gl_Position`` and the varyings, or the colour.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from types import SimpleNamespace
+
+import numpy as np
+
+from ..raster.program import Program
+from . import builtin_variables as BV
+from .errors import GLSLError
+from .parser import parse
+from .preprocess import preprocess
+from .runtime import convert, store
+from .translate import Translator
+from .types import GType
+
+_COMPAT_PREFIX = "compat_"
+
+
+@dataclass
+class Stage:
+    """One translated shader stage: its Python source, entry point and interface."""
+    kind: str
+    python: str
+    main: object
+    init: object
+    variables: dict                  # GLSL name -> Variable (declared globals)
+    builtins_used: set
+    discards: bool
+    version: int
+    types: dict = field(default_factory=dict)
+
+    def uniforms(self) -> dict:
+        return {n: v.type for n, v in self.variables.items() if v.storage == "uniform"}
+
+    def inputs(self) -> dict:
+        return {n: v for n, v in self.variables.items() if v.storage == "in"}
+
+    def outputs(self) -> dict:
+        return {n: v for n, v in self.variables.items() if v.storage == "out"}
+
+
+def compile_stage(source: str, kind: str) -> Stage:
+    """Preprocess, parse, check and translate one stage; raise GLSLError naming the stage."""
+    try:
+        pre = preprocess(source)
+        tr = Translator(parse(pre.tokens, pre.version), kind, pre.version)
+        python = tr.translate()
+        namespace = tr.namespace
+        exec(compile(python, f"<glsl {kind} shader>", "exec"), namespace)
+    except GLSLError as err:
+        raise type(err)(err.message, err.line, err.column, kind) from None
+    main = namespace[tr.functions["main"][0].py]
+    types = {n: t for n, (t, _) in BV.stage_variables(kind).items()}
+    return Stage(kind, python, main, namespace["_init"], tr.globals, tr.builtins_used,
+                 tr.discards, pre.version, types)
+
+
+def _value(t: GType, raw, name: str):
+    """A uniform or attribute value as the translated shader holds it (1 invocation)."""
+    if t.is_sampler and not t.dims:
+        return raw
+    if t.is_struct and not t.dims:
+        if not isinstance(raw, dict):
+            raise TypeError(f"uniform {name!r}: expected a dict of members for struct {t.name}")
+        return {f: _value(ft, raw[f], f"{name}.{f}") for f, ft in t.fields if f in raw}
+    if t.dims and (t.is_struct or t.is_sampler):
+        return [_value(t.element, r, f"{name}[{i}]") for i, r in enumerate(raw)]
+    a = np.asarray(raw)
+    if a.dtype.kind not in "fiub":
+        raise TypeError(f"uniform {name!r}: expected numbers for '{t}', got dtype {a.dtype}")
+    if a.size != int(np.prod(t.value_shape)):
+        raise ValueError(f"uniform {name!r}: '{t}' has {int(np.prod(t.value_shape))} "
+                         f"components, got shape {a.shape}")
+    return convert(a.reshape((1,) + t.value_shape), t.dtype)
+
+
+_PATH = re.compile(r"\.(\w+)|\[(\d+)\]")
+
+
+def _set_uniforms(G, stage: Stage, uniforms) -> None:
+    """Uniform values by GLSL name; ``"s.m"`` and ``"a[2]"`` name parts (GL 4.6 §7.6)."""
+    types = dict(stage.uniforms(), **{n: stage.types[n] for n in stage.builtins_used
+                                      if n in BV.UNIFORMS})
+    given = vars(uniforms) if isinstance(uniforms, SimpleNamespace) else dict(uniforms or {})
+    for name, t in types.items():
+        if name in given:
+            setattr(G, name, _value(t, given[name], name))
+        elif not hasattr(G, name):
+            setattr(G, name, _default_uniform(name, t))
+    for key, raw in given.items():
+        root = re.match(r"\w+", key)
+        if root is None or root.group() == key or root.group() not in types:
+            continue
+        path, t = [], types[root.group()]
+        for m in _PATH.finditer(key, root.end()):
+            if m.group(1):
+                path.append(("f", m.group(1)))
+                t = dict(t.fields)[m.group(1)]
+            else:
+                path.append(("i", int(m.group(2))))
+                t = t.element
+        setattr(G, root.group(), store(getattr(G, root.group()), path, _value(t, raw, key)))
+
+
+def _default_uniform(name: str, t: GType):
+    """GL's initial uniform values: zero; identity for the compatibility matrices."""
+    if name == "gl_DepthRange":
+        one = np.ones((1, 1), np.float32)
+        return {"near": 0 * one, "far": one, "diff": one}
+    if name.startswith("gl_") and t.base == "float" and (t.is_matrix or t.element.is_matrix):
+        eye = np.eye(t.shape[0] if t.shape else t.element.shape[0], dtype=np.float32)
+        return np.broadcast_to(eye, (1,) + t.value_shape).copy()
+    return _zero(t)
+
+
+def _zero(t: GType, n: int = 1):
+    if t.is_struct and not t.dims:
+        return {f: _zero(ft, n) for f, ft in t.fields}
+    if t.dims and (t.is_struct or t.is_sampler):
+        return [_zero(t.element, n) for _ in range(t.dims[0])]
+    if t.is_sampler:
+        return None
+    return np.zeros((n,) + t.value_shape, t.dtype)
+
+
+def _attribute(t: GType, a, n: int, name: str):
+    """An attribute array (n, k) as a value of type t; missing components as GL fills
+    them, (0, 0, 0, 1) (GL 4.6 §10.2)."""
+    a = np.asarray(a)
+    a = a.reshape(n, -1)
+    want = int(np.prod(t.value_shape))
+    if a.shape[1] < want and t.is_vector:
+        fill = np.array([0, 0, 0, 1], a.dtype if a.dtype.kind != "b" else np.float32)[a.shape[1]:want]
+        a = np.concatenate([a, np.broadcast_to(fill, (n, len(fill)))], axis=1)
+    if a.shape[1] != want:
+        raise ValueError(f"attribute {name!r}: '{t}' needs {want} components, got {a.shape[1]}")
+    return convert(a.reshape((n,) + t.value_shape), t.dtype)
+
+
+def _output_name(name: str) -> str:
+    return _COMPAT_PREFIX + name[3:] if name.startswith("gl_") else name
+
+
+class GLSLProgram:
+    """A linked pair of translated stages (GL 4.6 §7.3, link-time interface matching)."""
+
+    def __init__(self, vertex: str, fragment: str):
+        self.vertex = compile_stage(vertex, "vertex")
+        self.fragment = compile_stage(fragment, "fragment")
+        self.varyings = self._link()
+
+    def _link(self) -> dict:
+        """Fragment input -> (vertex output name, type, interpolation)."""
+        outs = self.vertex.outputs()
+        links = {}
+        for name, var in self.fragment.inputs().items():
+            if name not in outs:
+                raise GLSLError(f"fragment shader input '{name}' is not written by the "
+                                f"vertex shader (no 'out {var.type} {name}')", stage="link")
+            if outs[name].type != var.type:
+                raise GLSLError(f"'{name}' is '{outs[name].type}' in the vertex shader but "
+                                f"'{var.type}' in the fragment shader", stage="link")
+            interp = var.interpolation if var.interpolation != "smooth" else outs[name].interpolation
+            if var.type.base in ("int", "uint") and interp != "flat":
+                raise GLSLError(f"integer fragment input '{name}' must be declared flat",
+                                stage="link")
+            links[name] = (name, var.type, interp)
+        for name in self.fragment.builtins_used:
+            if name in BV.COMPAT_VARYINGS:
+                src = BV.COMPAT_VARYINGS[name]
+                links[name] = (_output_name(src), self.fragment.types[name], "smooth")
+        return links
+
+    def program(self, compile="auto") -> Program:
+        flat = tuple(src for src, t, interp in self.varyings.values() if interp == "flat")
+        p = Program(vertex=self.run_vertex, fragment=self.run_fragment, flat=flat,
+                    discard=self.fragment.discards, compile=False)
+        p.glsl = self
+        return p
+
+    # ----- running -----
+    def _globals(self, stage: Stage, n: int, uniforms):
+        G = SimpleNamespace(_n=n, _discard=False)
+        for name, var in stage.variables.items():
+            if var.storage != "uniform":
+                setattr(G, name, _zero(var.type))
+        for name in stage.builtins_used:
+            if name not in BV.UNIFORMS:
+                setattr(G, name, _zero(stage.types[name]))
+        _set_uniforms(G, stage, uniforms)
+        return G
+
+    def run_vertex(self, v, u) -> dict:
+        st = self.vertex
+        given = vars(v)
+        n = len(next(iter(given.values())))
+        G = self._globals(st, n, u)
+        for name, var in st.inputs().items():
+            if name not in given:
+                raise ValueError(f"attributes: the vertex shader's input '{name}' ({var.type}) is missing")
+            setattr(G, name, _attribute(var.type, given[name], n, name))
+        for name in st.builtins_used:
+            if BV.VERTEX.get(name, (None, ""))[1] == "in":
+                if name == "gl_VertexID":
+                    G.gl_VertexID = np.arange(n, dtype=np.int32)[:, None]
+                elif name == "gl_InstanceID":
+                    G.gl_InstanceID = np.zeros((1, 1), np.int32)
+                elif name in given:
+                    setattr(G, name, _attribute(st.types[name], given[name], n, name))
+        with np.errstate(all="ignore"):
+            st.init(G)
+            st.main(G, True)
+        out = {"gl_Position": np.broadcast_to(G.gl_Position, (n, 4)).astype(np.float64)}
+        wanted = {src for src, _, _ in self.varyings.values()}
+        for name, var in st.outputs().items():
+            if name in wanted:
+                out[name] = self._varying(getattr(G, name), n, var.type)
+        for name in st.builtins_used:
+            if _output_name(name) in wanted and BV.VERTEX.get(name, (None, ""))[1] == "out":
+                out[_output_name(name)] = self._varying(getattr(G, name), n, st.types[name])
+        for src in wanted - set(out):
+            t = next(t for s, t, _ in self.varyings.values() if s == src)
+            out[src] = np.zeros((n,) + t.value_shape, np.float32)
+        return out
+
+    @staticmethod
+    def _varying(value, n, t):
+        return np.broadcast_to(np.asarray(value), (n,) + t.value_shape).astype(np.float32)
+
+    def run_fragment(self, f, u):
+        st = self.fragment
+        n = len(f.gl_FragCoord)
+        G = self._globals(st, n, u)
+        for name, (src, t, _) in self.varyings.items():
+            value = np.asarray(getattr(f, src)).reshape((n,) + t.value_shape)
+            setattr(G, name, convert(value, t.dtype))
+        G.gl_FragCoord = np.asarray(f.gl_FragCoord, np.float32)
+        G.gl_FrontFacing = np.asarray(f.gl_FrontFacing).reshape(n, 1)
+        with np.errstate(all="ignore"):
+            st.init(G)
+            st.main(G, True)
+        if st.discards and G._discard is not False:
+            f.discard(np.broadcast_to(np.asarray(G._discard), (n,)).copy())
+        return self._colour(G, n)
+
+    def _colour(self, G, n):
+        st = self.fragment
+        if "gl_FragColor" in st.builtins_used:
+            c = G.gl_FragColor
+        elif "gl_FragData" in st.builtins_used:
+            c = G.gl_FragData[:, 0]
+        else:
+            outs = list(st.outputs().items())
+            if not outs:
+                return np.zeros((n, 4), np.float32)
+            name, var = min(outs, key=lambda o: 0)
+            c = getattr(G, name)
+            c = np.asarray(c).reshape(np.shape(c)[0], -1)
+            if c.shape[1] < 4:
+                c = np.concatenate([c, np.broadcast_to(np.array([0, 0, 1], c.dtype)[c.shape[1] - 1:],
+                                                       (c.shape[0], 4 - c.shape[1]))], axis=1)
+        return np.ascontiguousarray(np.broadcast_to(convert(c, np.float32), (n, 4)))
+
+
+def glsl_program(vertex: str, fragment: str, compile="auto") -> Program:
+    """A softgl Program from GLSL source (GLSL 1.10-4.60, vertex and fragment stages).
+
+    Uniforms are set by GLSL name in ``draw(..., uniforms=...)`` (struct members and array
+    elements also as ``"light.color"`` / ``"weights[2]"``), attributes by their ``in`` names.
+    Raises GLSLError (``"<stage> line:column: message"``) for compile and link errors.
+    """
+    return GLSLProgram(vertex, fragment).program(compile)

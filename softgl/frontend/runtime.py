@@ -1,0 +1,332 @@
+"""What translated GLSL calls at run time: masks, stores, conversions, constructors, operators.
+
+Values follow types.py: ``(N,) + value_shape`` numpy arrays (N = invocations, or 1 for a
+uniform value that broadcasts), dicts for structs, lists for arrays of structs or samplers.
+
+Per-invocation control flow runs SIMD-style (GLSL 4.60 §6): a *mask* says which
+invocations execute a statement -- ``True`` (all), ``False`` (none) or an ``(N,)`` bool
+array. Assignments under a mask keep the old value elsewhere (``merge``); a block whose mask
+is ``False`` is skipped, so an untaken branch costs nothing, texture lookups included; a
+uniform condition never builds a per-invocation mask at all.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import glsl as _glsl
+from ..texture import lookup as _lookup
+from ..glsl.derivatives import in_fragment_stage
+
+# ----- masks -----
+
+def _normal(m):
+    if m is True or m is False:
+        return m
+    if m.all():
+        return True
+    return m if m.any() else False
+
+
+def cond(c):
+    """A bool (N, 1) or (1, 1) condition as a mask."""
+    c = np.asarray(c)
+    if c.size == 1:
+        return bool(c.reshape(()))
+    return _normal(c.reshape(len(c)))
+
+
+def land(m, c):
+    """Mask ``m`` restricted to where mask or condition ``c`` holds."""
+    if not isinstance(c, (bool, np.ndarray)) or (isinstance(c, np.ndarray) and c.ndim != 1):
+        c = cond(c)
+    if m is False or c is False:
+        return False
+    if m is True:
+        return c
+    if c is True:
+        return m
+    return _normal(m & c)
+
+
+def lnot(m):
+    if m is True or m is False:
+        return not m
+    return ~m
+
+
+def andnot(m, *exits):
+    """Mask ``m`` without the invocations in the exit sets ``exits`` (masks)."""
+    for e in exits:
+        m = land(m, lnot(e))
+    return m
+
+
+def lor(a, b):
+    if a is True or b is True:
+        return True
+    if a is False:
+        return b
+    if b is False:
+        return a
+    return _normal(a | b)
+
+
+def alive(m) -> bool:
+    return m is not False and (m is True or bool(m.any()))
+
+
+def merge(m, new, old):
+    """``new`` where mask ``m`` holds, ``old`` elsewhere."""
+    if m is True:
+        return new
+    if m is False:
+        return old
+    if isinstance(old, dict):
+        return {k: merge(m, new[k], old[k]) for k in old}
+    if isinstance(old, list):
+        return [merge(m, a, b) for a, b in zip(new, old)]
+    new, old = np.asarray(new), np.asarray(old)
+    return np.where(m.reshape((-1,) + (1,) * (max(new.ndim, old.ndim) - 1)), new, old)
+
+
+# ----- stores into l-values (functional: values are never changed in place) -----
+
+def _lanes(*arrays) -> int:
+    return max(np.shape(a)[0] for a in arrays)
+
+
+def _widen(x, n):
+    return np.array(np.broadcast_to(x, (max(n, x.shape[0]),) + x.shape[1:]))
+
+
+def store(x, path, value, m=True):
+    """``x`` with the part named by ``path`` set to ``value`` where mask ``m`` holds.
+
+    path: [("f", member) | ("i", index) | ("s", components)], outermost first; an index is
+    a Python int or an (N, 1) int array (a per-invocation index).
+    """
+    if not path:
+        return merge(m, value, x)
+    (kind, key), rest = path[0], path[1:]
+    if kind == "f":
+        out = dict(x)
+        out[key] = store(x[key], rest, value, m)
+        return out
+    if kind == "i" and not isinstance(key, (int, np.integer)):
+        key = np.asarray(key).reshape(-1)
+        if key.size == 1:
+            key = int(key[0])
+        else:                             # one store per possible index, each under its mask
+            size = len(x) if isinstance(x, list) else x.shape[1]
+            for k in range(size):
+                x = store(x, [("i", k)] + rest, value, land(m, key == k))
+            return x
+    if isinstance(x, list):
+        out = list(x)
+        k = min(max(key, 0), len(x) - 1)
+        out[k] = store(x[k], rest, value, m)
+        return out
+    if kind == "i":
+        sel = (slice(None), min(max(key, 0), x.shape[1] - 1))
+        if x.ndim == 2:                    # a vector's component keeps its (N, 1) shape
+            sel = (slice(None), slice(sel[1], sel[1] + 1))
+    else:
+        sel = (slice(None), list(key))
+    part = store(x[sel], rest, value, m)
+    out = _widen(x, np.shape(part)[0])
+    out[sel] = part
+    return out
+
+
+# ----- reads -----
+
+def index(x, i):
+    """``x[i]`` for a per-invocation or uniform index i: (N, 1) int array or int (§5.7)."""
+    i = np.asarray(i).reshape(-1)
+    if isinstance(x, list):
+        if i.size == 1:
+            return x[min(max(int(i[0]), 0), len(x) - 1)]
+        out = x[0]
+        for k in range(1, len(x)):
+            out = merge(cond(i == k), x[k], out)
+        return out
+    size = x.shape[1]
+    if i.size == 1:
+        k = min(max(int(i[0]), 0), size - 1)
+        return x[:, k:k + 1] if x.ndim == 2 else x[:, k]
+    n = _lanes(x, i[:, None])
+    xb = np.broadcast_to(x, (n,) + x.shape[1:])
+    out = xb[np.arange(n), np.clip(i, 0, size - 1)]
+    return out[:, None] if x.ndim == 2 else out
+
+
+# ----- conversions and constructors (§5.4) -----
+
+def convert(x, dtype):
+    """A value converted to ``dtype`` as GLSL converts (float -> int truncates; -> bool is != 0)."""
+    x = np.asarray(x)
+    dtype = np.dtype(dtype)
+    if x.dtype == dtype:
+        return x
+    if dtype == np.bool_:
+        return x != 0
+    if x.dtype.kind == "f" and dtype.kind in "iu":
+        with np.errstate(all="ignore"):
+            t = np.trunc(x)
+            if dtype.kind == "u":                     # negative -> wrap, as drivers do
+                return np.where(t < 0, t.astype(np.int64, casting="unsafe").astype(np.uint32),
+                                np.clip(t, 0, 4294967295).astype(np.uint32))
+            return np.clip(t, -2147483648, 2147483647).astype(np.int32)
+    return x.astype(dtype)
+
+
+def _components(a, dtype):
+    a = convert(a, dtype)
+    return a.reshape(a.shape[0], -1)
+
+
+def vector(dtype, n, *args):
+    """vecN / scalar constructor: components of the arguments in order, or one scalar filled."""
+    parts = [_components(a, dtype) for a in args]
+    if len(parts) == 1 and parts[0].shape[1] == 1:
+        return np.repeat(parts[0], n, axis=1)
+    lanes = _lanes(*parts)
+    flat = np.concatenate([np.broadcast_to(p, (lanes, p.shape[1])) for p in parts], axis=1)
+    return np.ascontiguousarray(flat[:, :n])
+
+
+def matrix(cols, rows, *args):
+    """matCxR constructor (§5.4.2): a scalar on the diagonal, a matrix copied over the
+    identity, or components in column-major order."""
+    if len(args) == 1:
+        a = convert(args[0], np.float32)
+        if a.ndim == 3:
+            out = np.broadcast_to(np.eye(cols, rows, dtype=np.float32), (a.shape[0], cols, rows)).copy()
+            c, r = min(cols, a.shape[1]), min(rows, a.shape[2])
+            out[:, :c, :r] = a[:, :c, :r]
+            return out
+        if a.shape[1] == 1:
+            return a[:, :, None] * np.eye(cols, rows, dtype=np.float32)
+    return vector(np.float32, cols * rows, *args).reshape(-1, cols, rows)
+
+
+def array(*elements):
+    """An array constructor (§5.4.4): elements stacked after the invocation axis."""
+    if isinstance(elements[0], (dict, list)) or not isinstance(elements[0], np.ndarray):
+        return list(elements)
+    lanes = _lanes(*elements)
+    return np.stack([np.broadcast_to(e, (lanes,) + e.shape[1:]) for e in elements], axis=1)
+
+
+# ----- operators (§5.9-§5.11) -----
+
+def scalar_to_matrix(s):
+    """An (N, 1) scalar shaped to broadcast against (N, C, R) matrices."""
+    return s[:, :, None]
+
+
+def mat_vec(m, v):
+    """``m * v``: (N, C, R) x (N, C) -> (N, R), summed in column order."""
+    acc = m[:, 0] * v[:, 0:1]
+    for c in range(1, m.shape[1]):
+        acc = acc + m[:, c] * v[:, c:c + 1]
+    return acc
+
+
+def vec_mat(v, m):
+    """``v * m``: (N, R) x (N, C, R) -> (N, C), each a dot product with a column."""
+    cols = []
+    for c in range(m.shape[1]):
+        acc = v[:, 0:1] * m[:, c, 0:1]
+        for r in range(1, m.shape[2]):
+            acc = acc + v[:, r:r + 1] * m[:, c, r:r + 1]
+        cols.append(acc)
+    return np.concatenate(cols, axis=1)
+
+
+def mat_mat(a, b):
+    """``a * b``: (N, K, R) x (N, C, K) -> (N, C, R)."""
+    return np.stack([mat_vec(a, b[:, c]) for c in range(b.shape[1])], axis=1)
+
+
+def idiv(a, b):
+    """Integer division, truncating toward zero (§5.9); x / 0 is undefined: 0 here."""
+    a64, b64 = a.astype(np.int64), b.astype(np.int64)
+    safe = np.where(b64 == 0, 1, b64)
+    q = np.abs(a64) // np.abs(safe) * np.where((a64 < 0) != (safe < 0), -1, 1)
+    return np.where(b64 == 0, 0, q).astype(a.dtype)
+
+
+def imod(a, b):
+    """Integer remainder with the sign of the dividend (§5.9); x % 0 is undefined: 0 here."""
+    a64, b64 = a.astype(np.int64), b.astype(np.int64)
+    q = idiv(a64, b64)
+    return np.where(b64 == 0, 0, a64 - b64 * q).astype(a.dtype)
+
+
+def shift_left(a, b):
+    return np.left_shift(a, (np.asarray(b) & 31).astype(a.dtype))
+
+
+def shift_right(a, b):
+    return np.right_shift(a, (np.asarray(b) & 31).astype(a.dtype))
+
+
+def equal(a, b):
+    """``a == b`` for any type: (N, 1) bool, true where every component is equal (§5.9)."""
+    if isinstance(a, dict):
+        out = np.ones((1, 1), bool)
+        for k in a:
+            out = out & equal(a[k], b[k])
+        return out
+    if isinstance(a, list):
+        out = np.ones((1, 1), bool)
+        for x, y in zip(a, b):
+            out = out & equal(x, y)
+        return out
+    e = np.asarray(a == b)
+    return e.reshape(e.shape[0], -1).all(axis=1, keepdims=True)
+
+
+# ----- texture lookups and derivatives (§8.9, §8.14) -----
+
+def _broadcast(x, n):
+    x = np.asarray(x)
+    return np.broadcast_to(x, (n,) + x.shape[1:]) if x.shape[0] != n else x
+
+
+def texture(m, lanes, function, sampler, coords, *extra):
+    """``function(sampler, coords, extra...)`` where mask ``m`` holds, (N, 4) float32.
+
+    Implicit-LOD lookups under a partial mask take their derivatives over the whole quad
+    arrays first, then sample the active invocations alone (as ``texture()`` would there).
+    """
+    coords = _broadcast(coords, lanes)
+    extra = [_broadcast(e, lanes) for e in extra]
+    fn = getattr(_lookup, "texture" if function == "texture_bias" else function)
+    if m is True:
+        return fn(sampler, coords, *extra)
+    out = np.zeros((lanes, 4), np.float32)
+    idx = np.flatnonzero(_broadcast(m, lanes)) if m is not False else np.zeros(0, int)
+    if idx.size == 0:
+        return out
+    if function == "texture" and in_fragment_stage() and not extra:
+        dx, dy = _glsl.dFdx(coords), _glsl.dFdy(coords)
+        out[idx] = _lookup.textureGrad(sampler, coords[idx], dx[idx], dy[idx])
+    else:
+        out[idx] = fn(sampler, coords[idx], *[e[idx] for e in extra])
+    return out
+
+
+def texture_size(sampler, lod):
+    """textureSize(sampler, lod) as a uniform ivec2 (1, 2) (§8.9.1)."""
+    lod = int(np.asarray(lod).reshape(-1)[0])
+    return np.asarray(_lookup.textureSize(sampler, lod), np.int32).reshape(1, -1)[:, :2]
+
+
+def derivative(function, x, lanes):
+    """dFdx / dFdy / fwidth of a value (uniform values have zero derivatives)."""
+    x = np.asarray(x)
+    if x.shape[0] == 1:
+        return np.zeros((lanes,) + x.shape[1:], np.float32)
+    return getattr(_glsl, function)(x)

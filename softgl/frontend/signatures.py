@@ -1,0 +1,253 @@
+"""The GLSL 4.60 builtin functions a vertex or fragment shader may call (§8), as signatures.
+
+Each line is ``ret name(params)`` with generic names expanded over sizes, as the spec
+writes them: ``genType`` float/vec2-4, ``genIType``, ``genUType``, ``genBType``; ``vec``,
+``ivec``, ``uvec``, ``bvec`` sizes 2-4 only; ``mat`` every float matrix (with ``matT`` its
+transpose). All generic names of one line vary together. ``out`` marks an out parameter.
+"""
+from __future__ import annotations
+
+from .types import GType, builtin_type, vec
+
+_TABLE = """
+genType radians(genType)
+genType degrees(genType)
+genType sin(genType)
+genType cos(genType)
+genType tan(genType)
+genType asin(genType)
+genType acos(genType)
+genType atan(genType, genType)
+genType atan(genType)
+genType sinh(genType)
+genType cosh(genType)
+genType tanh(genType)
+genType asinh(genType)
+genType acosh(genType)
+genType atanh(genType)
+genType pow(genType, genType)
+genType exp(genType)
+genType log(genType)
+genType exp2(genType)
+genType log2(genType)
+genType sqrt(genType)
+genType inversesqrt(genType)
+genType abs(genType)
+genIType abs(genIType)
+genType sign(genType)
+genIType sign(genIType)
+genType floor(genType)
+genType trunc(genType)
+genType round(genType)
+genType roundEven(genType)
+genType ceil(genType)
+genType fract(genType)
+genType mod(genType, float)
+genType mod(genType, genType)
+genType modf(genType, out genType)
+genType min(genType, genType)
+genType min(genType, float)
+genIType min(genIType, genIType)
+genIType min(genIType, int)
+genUType min(genUType, genUType)
+genUType min(genUType, uint)
+genType max(genType, genType)
+genType max(genType, float)
+genIType max(genIType, genIType)
+genIType max(genIType, int)
+genUType max(genUType, genUType)
+genUType max(genUType, uint)
+genType clamp(genType, genType, genType)
+genType clamp(genType, float, float)
+genIType clamp(genIType, genIType, genIType)
+genIType clamp(genIType, int, int)
+genUType clamp(genUType, genUType, genUType)
+genUType clamp(genUType, uint, uint)
+genType mix(genType, genType, genType)
+genType mix(genType, genType, float)
+genType mix(genType, genType, genBType)
+genIType mix(genIType, genIType, genBType)
+genUType mix(genUType, genUType, genBType)
+genBType mix(genBType, genBType, genBType)
+genType step(genType, genType)
+genType step(float, genType)
+genType smoothstep(genType, genType, genType)
+genType smoothstep(float, float, genType)
+genBType isnan(genType)
+genBType isinf(genType)
+genIType floatBitsToInt(genType)
+genUType floatBitsToUint(genType)
+genType intBitsToFloat(genIType)
+genType uintBitsToFloat(genUType)
+genType fma(genType, genType, genType)
+genType frexp(genType, out genIType)
+genType ldexp(genType, genIType)
+uint packUnorm2x16(vec2)
+uint packSnorm2x16(vec2)
+uint packUnorm4x8(vec4)
+uint packSnorm4x8(vec4)
+vec2 unpackUnorm2x16(uint)
+vec2 unpackSnorm2x16(uint)
+vec4 unpackUnorm4x8(uint)
+vec4 unpackSnorm4x8(uint)
+uint packHalf2x16(vec2)
+vec2 unpackHalf2x16(uint)
+float length(genType)
+float distance(genType, genType)
+float dot(genType, genType)
+vec3 cross(vec3, vec3)
+genType normalize(genType)
+genType faceforward(genType, genType, genType)
+genType reflect(genType, genType)
+genType refract(genType, genType, float)
+mat matrixCompMult(mat, mat)
+mat outerProduct(colvec, rowvec)
+matT transpose(mat)
+float determinant(sqmat)
+sqmat inverse(sqmat)
+bvec lessThan(vec, vec)
+bvec lessThan(ivec, ivec)
+bvec lessThan(uvec, uvec)
+bvec lessThanEqual(vec, vec)
+bvec lessThanEqual(ivec, ivec)
+bvec lessThanEqual(uvec, uvec)
+bvec greaterThan(vec, vec)
+bvec greaterThan(ivec, ivec)
+bvec greaterThan(uvec, uvec)
+bvec greaterThanEqual(vec, vec)
+bvec greaterThanEqual(ivec, ivec)
+bvec greaterThanEqual(uvec, uvec)
+bvec equal(vec, vec)
+bvec equal(ivec, ivec)
+bvec equal(uvec, uvec)
+bvec equal(bvec, bvec)
+bvec notEqual(vec, vec)
+bvec notEqual(ivec, ivec)
+bvec notEqual(uvec, uvec)
+bvec notEqual(bvec, bvec)
+bool any(bvec)
+bool all(bvec)
+bvec not(bvec)
+genUType uaddCarry(genUType, genUType, out genUType)
+genUType usubBorrow(genUType, genUType, out genUType)
+void umulExtended(genUType, genUType, out genUType, out genUType)
+void imulExtended(genIType, genIType, out genIType, out genIType)
+genIType bitfieldExtract(genIType, int, int)
+genUType bitfieldExtract(genUType, int, int)
+genIType bitfieldInsert(genIType, genIType, int, int)
+genUType bitfieldInsert(genUType, genUType, int, int)
+genIType bitfieldReverse(genIType)
+genUType bitfieldReverse(genUType)
+genIType bitCount(genIType)
+genIType bitCount(genUType)
+genIType findLSB(genIType)
+genIType findLSB(genUType)
+genIType findMSB(genIType)
+genIType findMSB(genUType)
+genType dFdx(genType)
+genType dFdy(genType)
+genType fwidth(genType)
+genType dFdxFine(genType)
+genType dFdyFine(genType)
+genType dFdxCoarse(genType)
+genType dFdyCoarse(genType)
+genType fwidthFine(genType)
+genType fwidthCoarse(genType)
+float noise1(genType)
+vec2 noise2(genType)
+vec3 noise3(genType)
+vec4 noise4(genType)
+vec4 texture(sampler2D, vec2)
+vec4 texture(sampler2D, vec2, float)
+vec4 texture(samplerCube, vec3)
+vec4 texture(samplerCube, vec3, float)
+vec4 textureLod(sampler2D, vec2, float)
+vec4 textureLod(samplerCube, vec3, float)
+vec4 textureGrad(sampler2D, vec2, vec2, vec2)
+vec4 textureGrad(samplerCube, vec3, vec3, vec3)
+vec4 textureProj(sampler2D, vec3)
+vec4 textureProj(sampler2D, vec3, float)
+vec4 textureProj(sampler2D, vec4)
+vec4 textureProj(sampler2D, vec4, float)
+vec4 texelFetch(sampler2D, ivec2, int)
+ivec2 textureSize(sampler2D, int)
+ivec2 textureSize(samplerCube, int)
+vec4 texture2D(sampler2D, vec2)
+vec4 texture2D(sampler2D, vec2, float)
+vec4 texture2DLod(sampler2D, vec2, float)
+vec4 texture2DProj(sampler2D, vec3)
+vec4 texture2DProj(sampler2D, vec3, float)
+vec4 texture2DProj(sampler2D, vec4)
+vec4 texture2DProj(sampler2D, vec4, float)
+vec4 texture2DProjLod(sampler2D, vec3, float)
+vec4 texture2DProjLod(sampler2D, vec4, float)
+vec4 textureCube(samplerCube, vec3)
+vec4 textureCube(samplerCube, vec3, float)
+vec4 textureCubeLod(samplerCube, vec3, float)
+vec4 ftransform()
+"""
+
+_GENERIC = {"genType": "float", "genIType": "int", "genUType": "uint", "genBType": "bool",
+            "vec": "float", "ivec": "int", "uvec": "uint", "bvec": "bool"}
+_MATRICES = [(c, r) for c in (2, 3, 4) for r in (2, 3, 4)]
+
+
+class Signature:
+    """One concrete overload: parameter types, which are ``out``, and the return type."""
+
+    def __init__(self, name, ret, params, outs):
+        self.name, self.ret, self.params, self.outs = name, ret, tuple(params), tuple(outs)
+
+    def __repr__(self):
+        ps = ", ".join(("out " if o else "") + str(p) for p, o in zip(self.params, self.outs))
+        return f"{self.ret} {self.name}({ps})"
+
+
+def _concrete(word: str, n: int, mat: tuple) -> GType:
+    if word in _GENERIC:
+        return vec(_GENERIC[word], n)
+    c, r = mat
+    if word in ("mat", "sqmat"):
+        return GType("float", mat)
+    if word == "matT":
+        return GType("float", (r, c))
+    if word == "colvec":
+        return GType("float", (r,))
+    if word == "rowvec":
+        return GType("float", (c,))
+    t = builtin_type(word)
+    assert t is not None, word
+    return t
+
+
+def _expand(line: str):
+    head, params = line.split("(", 1)
+    ret, name = head.split()
+    params = [p.strip() for p in params.rstrip(")").split(",") if p.strip()]
+    words = [ret] + [p.split()[-1] for p in params]
+    outs = [p.startswith("out ") for p in params]
+    sizes = [1]
+    if any(w.startswith("gen") for w in words):
+        sizes = [1, 2, 3, 4]
+    elif any(w in ("vec", "ivec", "uvec", "bvec") for w in words):
+        sizes = [2, 3, 4]
+    mats = [(2, 2)]
+    if "sqmat" in words:
+        mats = [(2, 2), (3, 3), (4, 4)]
+    elif any(w in ("mat", "matT", "colvec", "rowvec") for w in words):
+        mats = _MATRICES
+    for n in sizes:
+        for m in mats:
+            types = [_concrete(w, n, m) for w in words]
+            yield Signature(name, types[0], types[1:], outs)
+
+
+def _build() -> dict:
+    table: dict[str, list] = {}
+    for line in _TABLE.strip().splitlines():
+        for sig in _expand(line):
+            table.setdefault(sig.name, []).append(sig)
+    return table
+
+
+BUILTINS: dict[str, list] = _build()
