@@ -1,0 +1,399 @@
+"""Run piglit's ``.shader_test`` files on softgl (the format of piglit's shader_runner).
+
+A file has ``[require]``, ``[vertex shader]`` (or ``[vertex shader passthrough]``),
+``[fragment shader]``, ``[vertex data]`` and ``[test]`` sections. The runner follows
+shader_runner: a 250x250 RGBA8 window, a missing ``#version`` taken from the required GLSL
+version, fixed-function stages where a shader is missing, ``draw rect`` as a two-triangle
+strip, piglit's per-channel tolerance 3/256 for 8-bit channels. Each file ends as
+``pass``, ``fail`` (with the first failed probe) or ``skip`` (with the feature softgl
+lacks); a crash of softgl is a failure, never an exception out of the runner.
+"""
+from __future__ import annotations
+
+import re
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .. import raster
+from ..frontend.errors import GLSLError
+from ..frontend.program import GLSLProgram
+from ..frontend.translate import Unsupported
+from ..texture import Sampler, Texture2D, sampler2D
+
+WINDOW = 250
+TOLERANCE = 3.0 / 256.0
+
+_FIXED_VERTEX = """#version 110
+void main() { gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
+              gl_FrontColor = gl_Color; gl_TexCoord[0] = gl_MultiTexCoord0; }
+"""
+_FIXED_FRAGMENT = "#version 110\nvoid main() { gl_FragColor = gl_Color; }\n"
+
+
+class Skip(Exception):
+    """The test needs a feature softgl's runner or pipeline does not have."""
+
+
+class ProbeFailure(Exception):
+    pass
+
+
+@dataclass
+class Result:
+    path: str
+    status: str                  # "pass", "fail", "skip"
+    reason: str = ""
+    seconds: float = 0.0
+
+
+@dataclass
+class ShaderTest:
+    require: list = field(default_factory=list)
+    vertex: str | None = None
+    fragment: str | None = None
+    passthrough: bool = False
+    vertex_data: list = field(default_factory=list)
+    test: list = field(default_factory=list)        # (line number, text)
+
+
+def parse_file(text: str) -> ShaderTest:
+    t, section, buf = ShaderTest(), None, []
+
+    def flush():
+        body = "".join(buf)
+        if section == "vertex shader":
+            t.vertex = body
+        elif section == "fragment shader":
+            t.fragment = body
+        elif section in ("vertex shader passthrough",):
+            t.passthrough = True
+        elif section is not None and section not in ("require", "vertex data", "test", "comment"):
+            raise Skip(f"section [{section}]")
+    for number, line in enumerate(text.splitlines(keepends=True), 1):
+        m = re.match(r"^\[([^\]]+)\]\s*$", line)
+        if m:
+            flush()
+            section, buf = m.group(1).strip(), []
+            continue
+        buf.append(line)
+        stripped = line.split("#", 1)[0].strip() if section != "vertex shader" and section != "fragment shader" else ""
+        if section == "require" and stripped:
+            t.require.append(stripped)
+        elif section == "vertex data" and stripped:
+            t.vertex_data.append(stripped)
+        elif section == "test" and stripped:
+            t.test.append((number, stripped))
+    flush()
+    return t
+
+
+def _glsl_version(require) -> int:
+    for r in require:
+        m = re.match(r"GLSL\s*>=?\s*(\d+)\.(\d+)", r)
+        if m:
+            return int(m.group(1)) * 100 + int(m.group(2))
+    return 110
+
+
+def _with_version(source: str, version: int) -> str:
+    if re.search(r"^\s*#\s*version", source, re.M):
+        return source
+    return f"#version {version}\n" + source
+
+
+def _floats(text: str) -> list[float]:
+    return [float(x) for x in re.findall(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?", text)]
+
+
+def _ortho(l, r, b, t, n=-1.0, f=1.0):
+    m = np.eye(4, dtype=np.float32)
+    m[0, 0], m[1, 1], m[2, 2] = 2 / (r - l), 2 / (t - b), -2 / (f - n)
+    m[3, 0], m[3, 1], m[3, 2] = -(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n)
+    return m                                                     # column-major: m[col, row]
+
+
+class Runner:
+    def __init__(self, test: ShaderTest, compile_shaders=False):
+        self.t = test
+        self.version = _glsl_version(test.require)
+        self.size = (WINDOW, WINDOW)
+        for r in test.require:
+            if re.match(r"GL_\w+", r) and not r.startswith("GL_MAX"):
+                raise Skip(f"extension {r.split()[0]}")
+            if r.startswith(("GLSL ES", "GL ES")):
+                raise Skip("OpenGL ES")
+            m = re.match(r"SIZE\s+(\d+)\s+(\d+)", r)
+            if m:
+                self.size = (int(m.group(1)), int(m.group(2)))
+            if r.startswith("GL_MAX") or r.startswith("INT ") or "CORE" in r.split():
+                pass
+        self.fb = raster.Framebuffer(*self.size)
+        self.tolerance = np.full(4, TOLERANCE)
+        self.uniforms: dict = {}
+        self.textures: dict = {}
+        self.params: dict = {}
+        self.compile = compile_shaders
+        self.program = self.link()
+
+    def link(self) -> GLSLProgram:
+        if self.t.passthrough:
+            vs = ("#version 130\nin vec4 piglit_vertex;\nvoid main() { gl_Position = piglit_vertex; }\n"
+                  if self.version >= 130 else
+                  "#version 110\nattribute vec4 piglit_vertex;\nvoid main() { gl_Position = piglit_vertex; }\n")
+        elif self.t.vertex is not None:
+            vs = _with_version(self.t.vertex, self.version)
+        else:
+            vs = _FIXED_VERTEX
+        fs = _with_version(self.t.fragment, self.version) if self.t.fragment is not None else _FIXED_FRAGMENT
+        self.expect_link_error = any(line.startswith("link error") for _, line in self.t.test)
+        return GLSLProgram(vs, fs)
+
+    # ----- drawing -----
+    def uniform_values(self) -> dict:
+        out = dict(self.uniforms)
+        for stage in (self.program.vertex, self.program.fragment):
+            for name, t in stage.uniforms().items():
+                if t.is_sampler:
+                    unit = int(np.asarray(self.uniforms.get(name, 0)).reshape(-1)[0])
+                    if unit not in self.textures:
+                        raise Skip(f"sampler '{name}' reads texture unit {unit}, which has no texture")
+                    out[name] = self.sampler(unit)
+        return out
+
+    def sampler(self, unit):
+        tex, state = self.textures[unit]
+        state = dict(state, **self.params.get(unit, {}))
+        return sampler2D(tex, Sampler(**state))
+
+    def draw(self, attributes: dict, tris):
+        prog = self.program.program()
+        if self.compile:
+            prog.compile = "auto"
+        attrs = {}
+        for name in list(self.program.vertex.inputs()) + [n for n in self.program.vertex.builtins_used]:
+            if name in attributes:
+                attrs[name] = attributes[name]
+        if "gl_Color" in self.program.vertex.builtins_used:
+            n = len(next(iter(attributes.values())))
+            attrs["gl_Color"] = np.ones((n, 4), np.float32)
+        missing = [n for n in self.program.vertex.inputs() if n not in attrs]
+        if missing:
+            raise Skip(f"vertex attributes {missing} have no data")
+        if not attrs:
+            attrs["_count"] = np.zeros((len(next(iter(attributes.values()))), 1), np.float32)
+        raster.draw(self.fb, prog, attributes=attrs, indices=tris, uniforms=self.uniform_values(),
+                    depth_test=False)
+        # an RGBA8 window: GL converts each written colour to 8-bit unorm (GL 4.6 §17.3.7)
+        np.clip(self.fb.color, 0.0, 1.0, out=self.fb.color)
+        self.fb.color[:] = np.round(self.fb.color * 255.0) / 255.0
+
+    def draw_rect(self, x, y, w, h, tex=None):
+        pos = np.array([[x, y, 0, 1], [x + w, y, 0, 1], [x, y + h, 0, 1], [x + w, y + h, 0, 1]],
+                       np.float32)
+        attributes = {"piglit_vertex": pos, "gl_Vertex": pos}
+        uv = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float32) if tex is None else np.asarray(tex, np.float32)
+        attributes["piglit_texcoord"] = uv
+        attributes["gl_MultiTexCoord0"] = np.concatenate([uv, np.tile([[0, 1]], (4, 1))], axis=1).astype(np.float32)
+        self.draw(attributes, np.array([[0, 1, 2], [2, 1, 3]]))
+
+    def draw_arrays(self, mode, first, count):
+        header, rows = self.t.vertex_data[0].split(), [_floats(r) for r in self.t.vertex_data[1:]]
+        data = np.array(rows, np.float32)[first:first + count]
+        attributes, col = {}, 0
+        for h in header:
+            name, _, kind = (h.split("/") + ["", ""])[:3]
+            n = int(re.search(r"(\d)", kind).group(1)) if re.search(r"\d", kind) else 1
+            if "mat" in kind:
+                raise Skip("matrix vertex attributes")
+            attributes[name] = data[:, col:col + n]
+            col += n
+        if "piglit_vertex" in attributes:
+            attributes["gl_Vertex"] = attributes["piglit_vertex"]
+        k = len(data)
+        if mode == "GL_TRIANGLES":
+            tris = np.arange(k - k % 3).reshape(-1, 3)
+        elif mode == "GL_TRIANGLE_STRIP":
+            tris = np.array([[i, i + 1, i + 2] if i % 2 == 0 else [i + 1, i, i + 2] for i in range(k - 2)])
+        elif mode == "GL_TRIANGLE_FAN":
+            tris = np.array([[0, i, i + 1] for i in range(1, k - 1)])
+        elif mode == "GL_QUADS":
+            tris = np.array([t for q in range(0, k - 3, 4) for t in ([q, q + 1, q + 2], [q, q + 2, q + 3])])
+        else:
+            raise Skip(f"primitive {mode}")
+        if len(tris) == 0:
+            return
+        self.draw(attributes, tris.reshape(-1, 3))
+
+    # ----- probes -----
+    def probe(self, x0, y0, w, h, expected, line):
+        expected = np.asarray(expected, np.float64)
+        x0, y0 = int(x0), int(y0)
+        region = self.fb.color[y0:y0 + h, x0:x0 + w, :len(expected)].astype(np.float64)
+        if region.size == 0:
+            raise ProbeFailure(f"line {line}: probe at ({x0}, {y0}) is outside the window")
+        bad = np.abs(region - expected) > self.tolerance[:len(expected)]
+        if bad.any():
+            yy, xx = np.argwhere(bad.any(axis=2))[0]
+            got = ", ".join(f"{v:.4f}" for v in region[yy, xx])
+            want = ", ".join(f"{v:.4f}" for v in expected)
+            raise ProbeFailure(f"line {line}: probe at ({x0 + xx}, {y0 + yy}) expected ({want}), got ({got})")
+
+    # ----- the [test] section -----
+    def set_uniform(self, rest, line):
+        parts = rest.split(None, 2)
+        if len(parts) < 3:
+            raise ProbeFailure(f"line {line}: malformed uniform command")
+        kind, name, values = parts
+        if kind.startswith("sampler") or kind in ("handle",):
+            raise Skip(f"uniform {kind}")
+        nums = values.split()
+        if kind.startswith(("uint", "uvec")):
+            arr = np.array([int(v, 0) & 0xFFFFFFFF for v in nums], np.uint32)
+        elif kind.startswith(("int", "ivec")):
+            arr = np.array([int(float.fromhex(v)) if v.startswith(("0x", "-0x")) else int(v, 0) for v in nums],
+                           np.int64).astype(np.int32)
+        elif kind.startswith(("bool", "bvec")):
+            arr = np.array([v.lower() in ("1", "true") for v in nums])
+        elif kind.startswith(("float", "vec", "mat")):
+            arr = np.array([float.fromhex(v) if "0x" in v else float(v) for v in nums], np.float32)
+        else:
+            raise Skip(f"uniform type {kind}")
+        self.uniforms[name] = arr
+
+    def run(self):
+        if self.expect_link_error:
+            raise ProbeFailure("expected a link error, but the program linked")
+        for line, cmd in self.t.test:
+            self.command(line, cmd)
+
+    def command(self, line, cmd):
+        m = re.match
+        if cmd.startswith("clear color"):
+            self.clear_color = _floats(cmd)
+        elif cmd == "clear":
+            self.fb.clear(color=tuple(getattr(self, "clear_color", (0, 0, 0, 0))))
+        elif m(r"draw rect ortho ", cmd):
+            x, y, w, h = _floats(cmd)[:4]
+            W, H = self.size
+            self.draw_rect(-1 + 2 * x / W, -1 + 2 * y / H, 2 * w / W, 2 * h / H)
+        elif m(r"draw rect tex ", cmd):
+            v = _floats(cmd)
+            tx, ty, tw, th = v[4:8]
+            self.draw_rect(*v[:4], tex=[[tx, ty], [tx + tw, ty], [tx, ty + th], [tx + tw, ty + th]])
+        elif m(r"draw rect (-?\d|-?\.)", cmd):
+            self.draw_rect(*_floats(cmd)[:4])
+        elif m(r"draw arrays ", cmd):
+            words = cmd.split()
+            if "instanced" in words:
+                raise Skip("instanced draws")
+            self.draw_arrays(words[2], int(words[3]), int(words[4]))
+        elif m(r"ortho", cmd):
+            v = _floats(cmd)
+            W, H = self.size
+            proj = _ortho(*(v[:4] if len(v) >= 4 else (0, W, 0, H)))
+            self.uniforms["gl_ProjectionMatrix"] = proj
+            self.uniforms["gl_ModelViewProjectionMatrix"] = proj
+        elif m(r"uniform ", cmd):
+            self.set_uniform(cmd[len("uniform "):], line)
+        elif m(r"(relative )?probe (rgba?|all|rect)", cmd):
+            self.command_probe(line, cmd)
+        elif m(r"tolerance", cmd):
+            v = _floats(cmd)
+            self.tolerance = np.array(v if len(v) == 4 else v[:1] * 4)
+        elif m(r"texture rgbw (\d+) \(", cmd):
+            unit, w, h = (int(x) for x in _floats(cmd)[:3])
+            img = np.zeros((h, w, 4), np.float32)
+            img[: h // 2, : w // 2] = (1, 0, 0, 1)
+            img[: h // 2, w // 2:] = (0, 1, 0, 1)
+            img[h // 2:, : w // 2] = (0, 0, 1, 1)
+            img[h // 2:, w // 2:] = (1, 1, 1, 1)
+            self.textures[unit] = (Texture2D((img * 255).astype(np.uint8)),
+                                   dict(min_filter="nearest", mag_filter="nearest",
+                                        wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
+        elif m(r"texture checkerboard ", cmd):
+            v = _floats(cmd)
+            unit, level, w, h = (int(x) for x in v[:4])
+            if level != 0:
+                raise Skip("checkerboard texture levels other than 0")
+            black, white = v[4:8], v[8:12]
+            img = np.empty((h, w, 4), np.float32)
+            yy, xx = np.mgrid[:h, :w]
+            quad = (xx >= w // 2) ^ (yy >= h // 2)
+            img[:] = black
+            img[quad] = white
+            self.textures[unit] = (Texture2D(np.round(img * 255).astype(np.uint8)),
+                                   dict(min_filter="nearest", mag_filter="nearest",
+                                        wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
+        elif m(r"texparameter 2D ", cmd):
+            words = cmd.split()
+            key = {"min": "min_filter", "mag": "mag_filter", "wrap_s": "wrap_s", "wrap_t": "wrap_t"}.get(words[2])
+            if key is None:
+                raise Skip(f"texparameter {words[2]}")
+            unit = max(self.textures) if self.textures else 0
+            self.params.setdefault(unit, {})[key] = words[3]
+        elif m(r"(link success|link error)", cmd):
+            pass
+        elif m(r"enable GL_CLIP_PLANE|enable GL_CLIP_DISTANCE", cmd):
+            raise Skip("user clip planes")
+        elif m(r"(enable|disable) GL_", cmd):
+            raise Skip(f"'{cmd}'")
+        else:
+            raise Skip(f"test command '{cmd.split()[0]} {cmd.split()[1] if len(cmd.split()) > 1 else ''}'".rstrip())
+
+    def command_probe(self, line, cmd):
+        W, H = self.size
+        v = _floats(cmd)
+        rgba = "rgba" in cmd.split()[1] or "rgba" in cmd.split()[2:3] or " rgba " in cmd + " "
+        n = 4 if rgba else 3
+        if cmd.startswith("probe all"):
+            self.probe(0, 0, W, H, v[:n], line)
+        elif "rect" in cmd:
+            x, y, w, h = v[:4]
+            if cmd.startswith("relative"):
+                x, y, w, h = x * W, y * H, w * W, h * H
+            self.probe(x, y, int(w), int(h), v[4:4 + n], line)
+        else:
+            x, y = v[:2]
+            if cmd.startswith("relative"):
+                x, y = x * W, y * H
+            self.probe(x, y, 1, 1, v[2:2 + n], line)
+
+
+def run_file(path, compile_shaders=False) -> Result:
+    """Run one .shader_test file; never raises for what the file does."""
+    start = time.perf_counter()
+    path = str(path)
+    try:
+        text = Path(path).read_text(errors="replace")
+        test = parse_file(text)
+        if test.fragment is None and test.vertex is None and not test.passthrough:
+            raise Skip("no vertex or fragment shader")
+        Runner(test, compile_shaders).run()
+        status, reason = "pass", ""
+    except Skip as err:
+        status, reason = "skip", str(err)
+    except Unsupported as err:
+        status, reason = "skip", str(err)
+    except ProbeFailure as err:
+        status, reason = "fail", str(err)
+    except GLSLError as err:
+        status, reason = "fail", f"compile error: {err}"
+    except Exception as err:                    # a softgl bug: reported, never raised
+        status, reason = "fail", f"crash: {type(err).__name__}: {err}"
+    return Result(path, status, reason.splitlines()[0] if reason else "", time.perf_counter() - start)
+
+
+def collect(paths) -> list[Path]:
+    """The .shader_test files named by ``paths`` (files, or folders searched recursively)."""
+    files = []
+    for p in map(Path, paths):
+        if p.is_dir():
+            files.extend(sorted(p.rglob("*.shader_test")))
+        elif p.exists():
+            files.append(p)
+        else:
+            raise FileNotFoundError(f"no such file or folder: {p}")
+    return files
