@@ -48,11 +48,19 @@ class Stage:
         return {n: v for n, v in self.variables.items() if v.storage == "out"}
 
 
-def compile_stage(source: str, kind: str) -> Stage:
-    """Preprocess, parse, check and translate one stage; raise GLSLError naming the stage."""
+def compile_stage(source, kind: str) -> Stage:
+    """Preprocess, parse, check and translate one stage; raise GLSLError naming the stage.
+
+    ``source`` is one GLSL string, or a list of them: shaders of one stage linked together
+    (GL 4.6 §7.3), where globals declared alike in several are one variable.
+    """
     try:
-        pre = preprocess(source)
-        tr = Translator(parse(pre.tokens, pre.version), kind, pre.version)
+        decls, version = [], 110
+        for src in [source] if isinstance(source, str) else list(source):
+            pre = preprocess(src)
+            decls.extend(parse(pre.tokens, pre.version))
+            version = max(version, pre.version)
+        tr = Translator(decls, kind, version)
         python = tr.translate()
         namespace = tr.namespace
         exec(compile(python, f"<glsl {kind} shader>", "exec"), namespace)
@@ -61,7 +69,7 @@ def compile_stage(source: str, kind: str) -> Stage:
     main = namespace[tr.functions["main"][0].py]
     types = {n: t for n, (t, _) in BV.stage_variables(kind).items()}
     return Stage(kind, python, main, namespace["_init"], tr.globals, tr.builtins_used,
-                 tr.discards, pre.version, types)
+                 tr.discards, version, types)
 
 
 def _value(t: GType, raw, name: str):

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import difflib
+import re
 
 import numpy as np
 
@@ -190,6 +191,8 @@ class Translator:
             t = self.struct_type(spec.struct)
         else:
             t = builtin_type(spec.name) or self.scopes.struct(spec.name)
+            if t is None and spec.name.startswith("gl_"):
+                self.unsupported(f"built-in struct type {spec.name}", spec)
             if t is None:
                 self.error(f"unknown type '{spec.name}'", spec)
         for d in reversed(list(spec.dims) + list(dims)):
@@ -215,7 +218,7 @@ class Translator:
             return "{" + ", ".join(f"{f!r}: {self.zero(ft)}" for f, ft in t.fields) + "}"
         if t.dims and (t.is_struct or t.is_sampler):
             return "[" + ", ".join(self.zero(t.element) for _ in range(t.dims[0])) + "]"
-        if t.is_sampler:
+        if t.is_sampler or t == VOID:
             return "None"
         return self.constant(np.zeros((1,) + t.value_shape, t.dtype))
 
@@ -284,6 +287,9 @@ class Translator:
         interpolation = next((q for q in ("flat", "noperspective", "smooth") if q in quals), "smooth")
         for dec in d.declarators:
             t = self.resolve(spec, dec.dims)
+            prior = self.globals.get(dec.name)
+            if prior is not None and prior.type == t and prior.storage == storage:
+                continue                      # declared alike in another shader of the stage
             if self.scopes.declared_here(dec.name) and not dec.name.startswith("gl_"):
                 self.error(f"'{dec.name}' is already declared", dec)
             if dec.name.startswith("gl_"):
@@ -983,6 +989,9 @@ class Translator:
             return self.call_user(e, args)
         if e.callee in BUILTINS:
             return self.call_builtin(e, args)
+        if re.match(r"(shadow[12]D|texture(1D|3D|2DRect|Shadow)|textureQuery|textureGather|"
+                    r"texelFetchOffset|texture\w*Offset|textureProjGrad|textureProjLod|imageLoad)", e.callee):
+            self.unsupported(f"built-in function {e.callee}()", e)
         hint = difflib.get_close_matches(e.callee, list(self.functions) + list(BUILTINS), 1)
         self.error(f"no function named '{e.callee}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""), e)
 

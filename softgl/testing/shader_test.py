@@ -52,8 +52,8 @@ class Result:
 @dataclass
 class ShaderTest:
     require: list = field(default_factory=list)
-    vertex: str | None = None
-    fragment: str | None = None
+    vertex: list = field(default_factory=list)       # one source per [vertex shader] section
+    fragment: list = field(default_factory=list)
     passthrough: bool = False
     vertex_data: list = field(default_factory=list)
     test: list = field(default_factory=list)        # (line number, text)
@@ -65,9 +65,9 @@ def parse_file(text: str) -> ShaderTest:
     def flush():
         body = "".join(buf)
         if section == "vertex shader":
-            t.vertex = body
+            t.vertex.append(body)
         elif section == "fragment shader":
-            t.fragment = body
+            t.fragment.append(body)
         elif section in ("vertex shader passthrough",):
             t.passthrough = True
         elif section is not None and section not in ("require", "vertex data", "test", "comment"):
@@ -143,11 +143,11 @@ class Runner:
             vs = ("#version 130\nin vec4 piglit_vertex;\nvoid main() { gl_Position = piglit_vertex; }\n"
                   if self.version >= 130 else
                   "#version 110\nattribute vec4 piglit_vertex;\nvoid main() { gl_Position = piglit_vertex; }\n")
-        elif self.t.vertex is not None:
-            vs = _with_version(self.t.vertex, self.version)
+        elif self.t.vertex:
+            vs = [_with_version(src, self.version) for src in self.t.vertex]
         else:
             vs = _FIXED_VERTEX
-        fs = _with_version(self.t.fragment, self.version) if self.t.fragment is not None else _FIXED_FRAGMENT
+        fs = [_with_version(src, self.version) for src in self.t.fragment] or _FIXED_FRAGMENT
         self.expect_link_error = any(line.startswith("link error") for _, line in self.t.test)
         return GLSLProgram(vs, fs)
 
@@ -249,7 +249,7 @@ class Runner:
         kind, name, values = parts
         if kind.startswith("sampler") or kind in ("handle",):
             raise Skip(f"uniform {kind}")
-        nums = values.split()
+        nums = values.replace(",", " ").replace(";", " ").split()
         if kind.startswith(("uint", "uvec")):
             arr = np.array([int(v, 0) & 0xFFFFFFFF for v in nums], np.uint32)
         elif kind.startswith(("int", "ivec")):
@@ -258,7 +258,9 @@ class Runner:
         elif kind.startswith(("bool", "bvec")):
             arr = np.array([v.lower() in ("1", "true") for v in nums])
         elif kind.startswith(("float", "vec", "mat")):
-            arr = np.array([float.fromhex(v) if "0x" in v else float(v) for v in nums], np.float32)
+            # a hex value is the float's bit pattern, as shader_runner reads it
+            arr = np.array([np.uint32(int(v, 16) & 0xFFFFFFFF).view(np.float32) if "0x" in v.lower()
+                            else np.float32(float(v)) for v in nums], np.float32)
         else:
             raise Skip(f"uniform type {kind}")
         self.uniforms[name] = arr
@@ -357,8 +359,8 @@ class Runner:
             self.probe(x, y, int(w), int(h), v[4:4 + n], line)
         else:
             x, y = v[:2]
-            if cmd.startswith("relative"):
-                x, y = x * W, y * H
+            if cmd.startswith("relative"):           # shader_runner clamps to the last pixel
+                x, y = min(x * W, W - 1), min(y * H, H - 1)
             self.probe(x, y, 1, 1, v[2:2 + n], line)
 
 
@@ -369,7 +371,7 @@ def run_file(path, compile_shaders=False) -> Result:
     try:
         text = Path(path).read_text(errors="replace")
         test = parse_file(text)
-        if test.fragment is None and test.vertex is None and not test.passthrough:
+        if not test.fragment and not test.vertex and not test.passthrough:
             raise Skip("no vertex or fragment shader")
         Runner(test, compile_shaders).run()
         status, reason = "pass", ""
