@@ -85,6 +85,10 @@ def _value(t: GType, raw, name: str):
     a = np.asarray(raw)
     if a.dtype.kind not in "fiub":
         raise TypeError(f"uniform {name!r}: expected numbers for '{t}', got dtype {a.dtype}")
+    if t.dims and a.size < int(np.prod(t.value_shape)) and a.size % int(np.prod(t.element.value_shape)) == 0:
+        full = np.zeros(int(np.prod(t.value_shape)), a.dtype)     # the leading elements (§7.6.1)
+        full[:a.size] = a.reshape(-1)
+        a = full
     if a.size != int(np.prod(t.value_shape)):
         raise ValueError(f"uniform {name!r}: '{t}' has {int(np.prod(t.value_shape))} "
                          f"components, got shape {a.shape}")
@@ -99,6 +103,7 @@ def _set_uniforms(G, stage: Stage, uniforms) -> None:
     types = dict(stage.uniforms(), **{n: stage.types[n] for n in stage.builtins_used
                                       if n in BV.UNIFORMS})
     given = vars(uniforms) if isinstance(uniforms, SimpleNamespace) else dict(uniforms or {})
+    G._given = {re.match(r"\w*", k).group() for k in given}
     for name, t in types.items():
         if name in given:
             setattr(G, name, _value(t, given[name], name))

@@ -311,7 +311,12 @@ class Translator:
                 code, it = self.expr(dec.init)
                 if t.dims and t.dims[0] is None:
                     var.type = t = it
-                self.emit(f"G.{dec.name} = {self.coerce(code, it, t, dec.init, 'initializer')}")
+                value = self.coerce(code, it, t, dec.init, 'initializer')
+                if storage == "uniform":          # the initial value, unless the draw sets one
+                    self.emit(f"if {dec.name!r} not in G._given:")
+                    self.emit(f"    G.{dec.name} = {value}")
+                else:
+                    self.emit(f"G.{dec.name} = {value}")
                 self.init_lines.extend(self.lines)
                 self.lines, self.depth = lines, saved_depth
                 if storage == "uniform":
@@ -670,7 +675,7 @@ class Translator:
             hint = difflib.get_close_matches(e.name, known, 1)
             self.error(f"undeclared identifier '{e.name}'" +
                        (f" (did you mean '{hint[0]}'?)" if hint else ""), e)
-        if var.name.startswith("gl_"):
+        if var.name.startswith("gl_") and var.storage != "const":
             self.builtins_used.add(var.name)
         return var.py, var.type
 
@@ -966,8 +971,8 @@ class Translator:
             return var, path + [f"('i', {key})"], t.element
         self.error("this expression cannot be assigned to", e)
 
-    def store(self, target, value, vt, node):
-        var, path, t = self.lvalue(target)
+    def store(self, target, value, vt, node, place=None):
+        var, path, t = place or self.lvalue(target)
         value = self.coerce(value, vt, t, node)
         merge = var.mask_scope != self.mask_scope
         mask = self.mask if merge else "True"
@@ -999,8 +1004,13 @@ class Translator:
         exact = [c for c in candidates if c.params == tuple(types)]
         if exact:
             return exact[0]
-        ok = [c for c in candidates if len(c.params) == len(types) and
-              all(converts(a, p, self.version) for a, p in zip(types, c.params))]
+
+        def fits(c):
+            dirs = getattr(c, "directions", None) or ["out" if o else "in" for o in c.outs]
+            return len(c.params) == len(types) and all(
+                (d == "in" or converts(p, a, self.version)) and (d == "out" or converts(a, p, self.version))
+                for a, p, d in zip(types, c.params, dirs))
+        ok = [c for c in candidates if fits(c)]
         if len(ok) >= 1:
             # prefer the overload needing the fewest conversions (§6.1)
             ok.sort(key=lambda c: sum(a != p for a, p in zip(types, c.params)))
@@ -1013,11 +1023,10 @@ class Translator:
         types = [t for _, t in args]
         uf = self.overload(e, self.functions[e.callee], types,
                            lambda c: f"{c.ret} {c.name}({', '.join(map(str, c.params))})")
-        codes = [self.coerce(c, t, p, a, "argument") if d != "out" else c
+        codes = [self.coerce(c, t, p, a, "argument") if d != "out" else self.zero(p)
                  for (c, t), p, d, a in zip(args, uf.params, uf.directions, e.args)]
-        outs = [(a, p) for a, p, d in zip(e.args, uf.params, uf.directions) if d != "in"]
-        for a, _ in outs:
-            self.lvalue(a)                          # out arguments must be l-values
+        # out arguments: the l-value is located before the call, written after (§6.1.1)
+        outs = [(a, p, self.lvalue(a)) for a, p, d in zip(e.args, uf.params, uf.directions) if d != "in"]
         call = f"{uf.py}(G, {self.mask}, {', '.join(codes)})"
         if not outs:
             if uf.ret == VOID:
@@ -1029,8 +1038,8 @@ class Translator:
         tmp = self.tmp()
         self.emit(f"{tmp} = {call}")
         first = 1 if uf.ret != VOID else 0
-        for k, (a, p) in enumerate(outs):
-            self.store(a, f"{tmp}[{first + k}]", p, a)
+        for k, (a, p, place) in enumerate(outs):
+            self.store(a, f"{tmp}[{first + k}]", p, a, place)
         return (f"{tmp}[0]", uf.ret) if uf.ret != VOID else ("None", VOID)
 
     def builtin_function(self, name, node):
