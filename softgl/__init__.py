@@ -10,5 +10,6 @@ from .glsl import *  # noqa: F401,F403  the builtins are the top-level API
 from .numba_config import current_backend, use_backend
 from .raster import *  # noqa: F401,F403
 from .texture import *  # noqa: F401,F403
+from .frontend import GLSLError, glsl_program
 
 __version__ = "0.1.0"

@@ -73,7 +73,12 @@ def compile_stage(source, kind: str) -> Stage:
 
 
 def _value(t: GType, raw, name: str):
-    """A uniform or attribute value as the translated shader holds it (1 invocation)."""
+    """A uniform value as the translated shader holds it (1 invocation).
+
+    A matrix uniform is given as it is written in mathematics, an (R, C) array whose
+    ``M @ v`` is GLSL's ``M * v`` (what glUniformMatrix with transpose=GL_TRUE takes);
+    flat sequences of C*R numbers are column-major, as glUniformMatrix takes by default.
+    """
     if t.is_sampler and not t.dims:
         return raw
     if t.is_struct and not t.dims:
@@ -85,6 +90,9 @@ def _value(t: GType, raw, name: str):
     a = np.asarray(raw)
     if a.dtype.kind not in "fiub":
         raise TypeError(f"uniform {name!r}: expected numbers for '{t}', got dtype {a.dtype}")
+    mat = t.shape if t.is_matrix or t.element.is_matrix else None
+    if mat is not None and a.shape[-2:] == (mat[1], mat[0]):
+        a = np.swapaxes(a, -1, -2)          # a matrix as written, rows x columns -> (C, R)
     if t.dims and a.size < int(np.prod(t.value_shape)) and a.size % int(np.prod(t.element.value_shape)) == 0:
         full = np.zeros(int(np.prod(t.value_shape)), a.dtype)     # the leading elements (§7.6.1)
         full[:a.size] = a.reshape(-1)

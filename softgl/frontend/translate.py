@@ -1102,6 +1102,9 @@ class Translator:
         if st.name not in ("sampler2D", "samplerCube"):
             self.unsupported(f"texture lookups on {st.name}", e)
         types = [t for _, t in args]
+        wants = {"sampler2D": "vec2", "samplerCube": "vec3"}[st.name]
+        if name in ("texture", "textureLod", "textureGrad") and len(types) > 1 and str(types[1]) != wants:
+            self.error(f"{name}({st.name}, ...) takes a {wants} coordinate, got '{types[1]}'", e.args[1])
         sig = self.overload(e, BUILTINS[name], types, repr)
         codes = [self.coerce(c, t, p, a, "argument") for (c, t), p, a in zip(args, sig.params, e.args)]
         if name == "textureSize":

@@ -50,6 +50,12 @@ class Program:
         self.compile = compile
         self._compiler = None
 
+    @classmethod
+    def from_glsl(cls, vertex: str, fragment: str, *, compile="auto") -> "Program":
+        """A Program from GLSL source (softgl.frontend.glsl_program; raises GLSLError)."""
+        from ..frontend import glsl_program       # the front end sits above raster
+        return glsl_program(vertex, fragment, compile=compile)
+
     @property
     def compiler(self):
         """The FragmentCompiler of ``fragment`` (None with compile=False or discard=True)."""

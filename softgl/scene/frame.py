@@ -9,7 +9,7 @@ measured on identical inputs.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -48,6 +48,17 @@ class Frame:
         for p in self.passes:
             merged.update(p.uniforms)
         return {k: v for k, v in merged.items() if isinstance(v, (sg.sampler2D, sg.samplerCube))}
+
+
+def with_glsl_shaders(frame: Frame, compile="auto") -> Frame:
+    """The same frame with every pass's program translated from its GLSL twin (softgl.frontend)."""
+    from shaders_py import glsl_stage
+
+    passes = [replace(p, program=sg.Program.from_glsl(
+        glsl_stage(p.glsl, p.glsl_defines[0], p.effect_defines),
+        glsl_stage(p.glsl, p.glsl_defines[1], p.effect_defines), compile=compile))
+        for p in frame.passes]
+    return replace(frame, passes=passes, timings={})
 
 
 def render_frame(frame: Frame, stats: dict | None = None) -> np.ndarray:

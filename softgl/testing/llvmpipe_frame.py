@@ -11,16 +11,11 @@ import time
 
 import numpy as np
 
+from shaders_py import glsl_stage
+
 from . import llvmpipe, llvmpipe_texture
 
 _BLEND = {"additive": ("ONE", "ONE"), "alpha": ("SRC_ALPHA", "ONE_MINUS_SRC_ALPHA")}
-
-
-def _glsl(name: str, stage: str, defines) -> str:
-    from shaders_py import glsl_source
-
-    header = "#version 330\n" + "".join(f"#define {d}\n" for d in (stage, *defines))
-    return header + glsl_source(name)
 
 
 def _upload(ctx, bound):
@@ -61,8 +56,8 @@ class LlvmpipeFrame:
             self.textures[name] = (unit, *_upload(ctx, bound), bound.sampler)
         self.draws = []
         for p in frame.passes:
-            program = ctx.program(vertex_shader=_glsl(p.glsl, p.glsl_defines[0], p.effect_defines),
-                                  fragment_shader=_glsl(p.glsl, p.glsl_defines[1], p.effect_defines))
+            program = ctx.program(vertex_shader=glsl_stage(p.glsl, p.glsl_defines[0], p.effect_defines),
+                                  fragment_shader=glsl_stage(p.glsl, p.glsl_defines[1], p.effect_defines))
             for name, value in {**frame.uniforms, **p.uniforms}.items():
                 if name not in program:
                     continue

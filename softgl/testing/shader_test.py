@@ -112,7 +112,7 @@ def _ortho(l, r, b, t, n=-1.0, f=1.0):
     m = np.eye(4, dtype=np.float32)
     m[0, 0], m[1, 1], m[2, 2] = 2 / (r - l), 2 / (t - b), -2 / (f - n)
     m[3, 0], m[3, 1], m[3, 2] = -(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n)
-    return m                                                     # column-major: m[col, row]
+    return m.T                                       # rows x columns, as a uniform value takes it
 
 
 class Runner:
