@@ -782,6 +782,11 @@ class Translator:
                 code = f"_rt.equal({a}, {b})"
                 return (code if op == "==" else f"(~{code})"), BOOL
             self.error(bad, node)
+        if op in ("<<", ">>"):            # the operands' base types may differ (§5.9)
+            if at.base not in ("int", "uint") or bt.base not in ("int", "uint") or at.is_matrix \
+                    or not (bt.is_scalar or bt.shape == at.shape):
+                self.error(bad, node)
+            return f"_rt.{'shift_left' if op == '<<' else 'shift_right'}({a}, {b})", at
         a, at, b, bt = self.common_base(a, at, b, bt, node, op)
         if op in ("==", "!="):
             if at != bt:
@@ -796,11 +801,6 @@ class Translator:
         integer = at.base in ("int", "uint")
         if op in ("%", "<<", ">>", "&", "|", "^") and not integer:
             self.error(f"operator '{op}' needs integer operands, got '{at}' and '{bt}'", node)
-        if op in ("<<", ">>"):
-            if not (bt.is_scalar or bt.shape == at.shape) or at.is_matrix:
-                self.error(bad, node)
-            fn = "shift_left" if op == "<<" else "shift_right"
-            return f"_rt.{fn}({a}, {b})", at
         # result shape (§5.9)
         if at.is_matrix or bt.is_matrix:
             if op == "*" and at.is_matrix and bt.is_matrix:
