@@ -1,13 +1,15 @@
 """Angle and trigonometry functions, GLSL 4.60 §8.1.
 
 Component-wise on any shape; float32 in, float32 out. Out-of-domain inputs
-(``asin(2)``) give NaN, as GLSL leaves them undefined.
+(``asin(2)``, ``acosh(0.5)``, ``atanh(2)``) give NaN, as GLSL leaves them undefined.
+The hyperbolic functions are evaluated in float64 and rounded once (``_args.in_float64``),
+as the compiled kernels evaluate them, so both paths give the same bits.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ._args import as_float32, broadcast, quiet
+from ._args import as_float32, broadcast, in_float64, quiet
 from ._trace import traceable
 
 _DEG_PER_RAD = np.float32(180.0 / np.pi)
@@ -73,3 +75,39 @@ def atan(y, x=None):
             return np.arctan(y)
         y, x = broadcast(y=y, x=as_float32("x", x))
         return np.arctan2(y, x)
+
+
+@traceable
+def sinh(x):
+    """Hyperbolic sine ``(e^x - e^-x) / 2`` (§8.1)."""
+    return in_float64(np.sinh, as_float32("x", x))
+
+
+@traceable
+def cosh(x):
+    """Hyperbolic cosine ``(e^x + e^-x) / 2`` (§8.1)."""
+    return in_float64(np.cosh, as_float32("x", x))
+
+
+@traceable
+def tanh(x):
+    """Hyperbolic tangent ``sinh(x) / cosh(x)`` (§8.1)."""
+    return in_float64(np.tanh, as_float32("x", x))
+
+
+@traceable
+def asinh(x):
+    """Inverse hyperbolic sine (§8.1)."""
+    return in_float64(np.arcsinh, as_float32("x", x))
+
+
+@traceable
+def acosh(x):
+    """Non-negative inverse hyperbolic cosine; NaN where x < 1 (undefined in §8.1)."""
+    return in_float64(np.arccosh, as_float32("x", x))
+
+
+@traceable
+def atanh(x):
+    """Inverse hyperbolic tangent; ±inf at ±1, NaN where |x| > 1 (undefined for |x| >= 1 in §8.1)."""
+    return in_float64(np.arctanh, as_float32("x", x))

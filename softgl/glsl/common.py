@@ -1,13 +1,16 @@
 """Common functions, GLSL 4.60 §8.3.
 
-Component-wise on any shape (vectors ``(..., n)`` or per-element floats ``(..., 1)``
-broadcast together); float32 in, float32 out. NaN propagates per element.
+Component-wise on any shape (vectors ``(..., n)`` or per-element scalars ``(..., 1)``
+broadcast together). Float functions take and return float32. Where GLSL also has int
+and uint overloads (abs, sign, min, max, clamp, mix with a bool selector) the base type
+follows the arguments (``_args.gentype``): int32 and uint32 arrays stay integers and
+wrap around as GLSL's do. NaN propagates per element.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ._args import as_float32, broadcast, quiet
+from ._args import as_float32, broadcast, gentype, in_float64, integer, quiet, unify
 from ._trace import traceable
 
 _ZERO = np.float32(0.0)
@@ -16,14 +19,23 @@ _ONE = np.float32(1.0)
 
 @traceable
 def abs(x):
-    """Absolute value (§8.3)."""
-    return np.abs(as_float32("x", x))
+    """Absolute value of a float or int (§8.3); int wraps: ``abs(int32(-2**31)) == -2**31``."""
+    (x,) = gentype("fi", x=x)
+    return np.abs(x)
 
 
 @traceable
 def sign(x):
-    """1.0 if x > 0, 0.0 if x == 0 (either sign), -1.0 if x < 0; NaN stays NaN (§8.3)."""
-    return np.sign(as_float32("x", x))
+    """1 if x > 0, 0 if x == 0, -1 if x < 0, for float or int (§8.3); NaN stays NaN.
+
+    ``sign(-0.0)`` is +0.0 (the zero branch computes ``x + 0.0``), on the eager and the
+    compiled path alike.
+    """
+    (x,) = gentype("fi", x=x)
+    if x.dtype != np.float32:
+        return np.sign(x)
+    with quiet():
+        return np.where(x > _ZERO, _ONE, np.where(x < _ZERO, -_ONE, x + _ZERO))[()]
 
 
 @traceable
@@ -36,6 +48,41 @@ def floor(x):
 def ceil(x):
     """Nearest integer >= x (§8.3)."""
     return np.ceil(as_float32("x", x))
+
+
+@traceable
+def trunc(x):
+    """Nearest integer whose absolute value is <= |x| (§8.3); keeps the sign of zero."""
+    return np.trunc(as_float32("x", x))
+
+
+@traceable
+def round(x):
+    """Nearest integer (§8.3); halves round to even, as ``roundEven`` and llvmpipe do.
+
+    GLSL lets ``round`` pick either direction for a half; softgl picks one rule for both
+    functions: ``round(2.5) == 2.0``, ``round(-0.5) == -0.0``.
+    """
+    return np.rint(as_float32("x", x))
+
+
+@traceable
+def roundEven(x):
+    """Nearest integer; a half rounds to the even neighbour: ``roundEven(1.5) == roundEven(2.5) == 2`` (§8.3)."""
+    return np.rint(as_float32("x", x))
+
+
+@traceable
+def modf(x):
+    """``(x - trunc(x), trunc(x))`` (§8.3): a tuple (fraction, whole part), both float32 with the sign of x.
+
+    GLSL returns the fraction and writes the whole part to an ``out`` argument; here both
+    are returned. For ±inf the fraction is NaN (inf - inf).
+    """
+    x = as_float32("x", x)
+    whole = np.trunc(x)
+    with quiet():
+        return x - whole, whole
 
 
 @traceable
@@ -64,27 +111,26 @@ def mod(x, y):
 
 @traceable
 def min(x, y):
-    """Component-wise minimum (§8.3: ``y < x ? y : x``); NaN in either gives NaN here."""
-    x, y = broadcast(x=as_float32("x", x), y=as_float32("y", y))
+    """Component-wise minimum of float, int or uint (§8.3: ``y < x ? y : x``); NaN in either gives NaN here."""
+    x, y = unify(x=x, y=y)
     return np.minimum(x, y)[()]
 
 
 @traceable
 def max(x, y):
-    """Component-wise maximum (§8.3: ``x < y ? y : x``); NaN in either gives NaN here."""
-    x, y = broadcast(x=as_float32("x", x), y=as_float32("y", y))
+    """Component-wise maximum of float, int or uint (§8.3: ``x < y ? y : x``); NaN in either gives NaN here."""
+    x, y = unify(x=x, y=y)
     return np.maximum(x, y)[()]
 
 
 @traceable
 def clamp(x, minVal, maxVal):
-    """``min(max(x, minVal), maxVal)`` (§8.3).
+    """``min(max(x, minVal), maxVal)`` for float, int or uint (§8.3).
 
     GLSL leaves ``minVal > maxVal`` undefined; softgl evaluates the formula, so the
     result is ``maxVal`` there.
     """
-    x, lo, hi = broadcast(x=as_float32("x", x), minVal=as_float32("minVal", minVal),
-                          maxVal=as_float32("maxVal", maxVal))
+    x, lo, hi = unify(x=x, minVal=minVal, maxVal=maxVal)
     return np.minimum(np.maximum(x, lo), hi)[()]
 
 
@@ -93,13 +139,15 @@ def mix(x, y, a):
     """Linear blend ``x * (1 - a) + y * a`` (§8.3); a bool ``a`` selects ``y`` where true.
 
     The float form is the spec's formula, evaluated in float32, so ``mix(x, y, 1)`` is
-    exactly ``y`` and ``mix(x, y, 0)`` exactly ``x`` for finite inputs.
+    exactly ``y`` and ``mix(x, y, 0)`` exactly ``x`` for finite inputs. The selection
+    form takes float, int, uint or bool ``x`` and ``y`` and keeps their type.
     """
-    x, y = as_float32("x", x), as_float32("y", y)
     a_arr = np.asarray(a)
     if a_arr.dtype == np.bool_:
+        x, y = gentype("fiub", x=x, y=y)
         x, y, a_arr = broadcast(x=x, y=y, a=a_arr)
         return np.where(a_arr, y, x)[()]
+    x, y = as_float32("x", x), as_float32("y", y)
     x, y, a_arr = broadcast(x=x, y=y, a=as_float32("a", a_arr))
     with quiet():
         return (x * (_ONE - a_arr) + y * a_arr)[()]
@@ -126,3 +174,71 @@ def smoothstep(edge0, edge1, x):
         t = np.minimum(np.maximum((x - e0) / (e1 - e0), _ZERO), _ONE)
         return (t * t * (np.float32(3.0) - np.float32(2.0) * t))[()]
 
+
+
+@traceable
+def isnan(x):
+    """True where x is a NaN (§8.3) -> bool, the shape of x."""
+    return np.isnan(as_float32("x", x))
+
+
+@traceable
+def isinf(x):
+    """True where x is +inf or -inf (§8.3) -> bool, the shape of x."""
+    return np.isinf(as_float32("x", x))
+
+
+@traceable
+def floatBitsToInt(value):
+    """The bits of float32 ``value`` as int32 (§8.3); NaN payloads and -0.0 are kept."""
+    return as_float32("value", value).view(np.int32)
+
+
+@traceable
+def floatBitsToUint(value):
+    """The bits of float32 ``value`` as uint32 (§8.3)."""
+    return as_float32("value", value).view(np.uint32)
+
+
+@traceable
+def intBitsToFloat(value):
+    """int32 bits read as a float32 (§8.3); a Python int or wider integer wraps to 32 bits first."""
+    return integer("value", value).astype(np.int32).view(np.float32)
+
+
+@traceable
+def uintBitsToFloat(value):
+    """uint32 bits read as a float32 (§8.3)."""
+    return integer("value", value).astype(np.uint32).view(np.float32)
+
+
+@traceable
+def fma(a, b, c):
+    """``a * b + c`` with a single rounding (§8.3), float32.
+
+    The product of two float32 is exact in float64, so the sum is evaluated in float64
+    and rounded to float32: the fused result except in rare double-rounding ties.
+    """
+    a, b, c = broadcast(a=as_float32("a", a), b=as_float32("b", b), c=as_float32("c", c))
+    return in_float64(lambda a, b, c: a * b + c, a, b, c)[()]
+
+
+@traceable
+def frexp(x):
+    """``(significand, exponent)`` with ``x == significand * 2**exponent`` (§8.3).
+
+    The significand is float32 with magnitude in [0.5, 1.0) (0 for x == 0), the
+    exponent int32. GLSL returns the exponent through an ``out`` argument; here the
+    tuple holds both. For inf and NaN (undefined in GLSL) the significand is x and the
+    exponent 0.
+    """
+    m, e = np.frexp(as_float32("x", x))
+    return m, e.astype(np.int32)
+
+
+@traceable
+def ldexp(x, exp):
+    """``x * 2**exp`` (§8.3): float32 x, integer exp; overflow gives ±inf (undefined in GLSL)."""
+    x, e = broadcast(x=as_float32("x", x), exp=integer("exp", exp).astype(np.int32))
+    with quiet():
+        return np.ldexp(x, e)[()]

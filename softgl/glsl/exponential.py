@@ -2,12 +2,15 @@
 
 Component-wise on any shape; float32 in, float32 out. Where GLSL leaves a result
 undefined, softgl returns NaN (documented per function) so that bad math is visible.
+``exp``, ``exp2``, ``log`` and ``log2`` are evaluated in float64 and rounded once to
+float32 (``_args.in_float64``), on the eager path and in compiled kernels alike: the two
+paths' float32 libraries (numpy's SIMD loops, libm) differ in the last bit.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ._args import as_float32, broadcast, quiet
+from ._args import as_float32, broadcast, in_float64, quiet
 from ._trace import traceable
 
 
@@ -31,29 +34,25 @@ def pow(x, y):
 @traceable
 def exp(x):
     """Natural exponentiation ``e^x`` (§8.2)."""
-    with quiet():
-        return np.exp(as_float32("x", x))
+    return in_float64(np.exp, as_float32("x", x))
 
 
 @traceable
 def log(x):
     """Natural logarithm; NaN for ``x < 0``, -inf at 0 (undefined for ``x <= 0`` in §8.2)."""
-    with quiet():
-        return np.log(as_float32("x", x))
+    return in_float64(np.log, as_float32("x", x))
 
 
 @traceable
 def exp2(x):
     """``2^x`` (§8.2)."""
-    with quiet():
-        return np.exp2(as_float32("x", x))
+    return in_float64(np.exp2, as_float32("x", x))
 
 
 @traceable
 def log2(x):
     """Base-2 logarithm; NaN for ``x < 0``, -inf at 0 (undefined for ``x <= 0`` in §8.2)."""
-    with quiet():
-        return np.log2(as_float32("x", x))
+    return in_float64(np.log2, as_float32("x", x))
 
 
 @traceable

@@ -14,6 +14,8 @@ from ._trace import traceable
 _ZERO = np.float32(0.0)
 _ONE = np.float32(1.0)
 _TWO = np.float32(2.0)
+_TINY = np.finfo(np.float32).tiny
+_HUGE = np.finfo(np.float32).max
 
 
 def _dot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -66,14 +68,18 @@ def cross(x, y):
 def normalize(x):
     """``x / length(x)`` (§8.5).
 
-    The zero vector has no direction; GLSL leaves it undefined and softgl returns NaN
-    (0/0), so that code relying on it is caught. Denormal vectors lose precision in
-    ``dot(x, x)`` (it underflows to 0) and also give NaN, as on hardware that flushes.
+    Where ``dot(x, x)`` underflows below the smallest normal float32 or overflows (a
+    tiny or huge but finite, non-zero x), x is first divided by its largest
+    ``|component|``: ``normalize((1e-30, 0, 0)) == (1, 0, 0)``. Elsewhere the result is
+    the plain formula's. The zero vector has no direction; GLSL leaves it undefined and
+    softgl returns NaN (0/0), so that code relying on it is caught.
     """
     x = as_vector("x", x)
     with quiet():
         squared = _dot(x, x)
-        return np.where(squared == 0, np.float32(np.nan), x / np.sqrt(squared))
+        scaled = x / np.max(np.abs(x), axis=-1, keepdims=True)
+        in_range = (squared >= _TINY) & (squared <= _HUGE)
+        return np.where(in_range, x / np.sqrt(squared), scaled / np.sqrt(_dot(scaled, scaled)))
 
 
 @traceable
