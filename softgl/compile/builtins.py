@@ -10,10 +10,12 @@ import numpy as np
 
 from ..glsl import _trace
 from ..glsl._trace import Unsupported
-from .sym import B, F4, Graph, Sym, _sym_graph, elementwise, lift, result_shape, select
+from .sym import B, F4, F8, Graph, Sym, _concatenate, _sym_graph, elementwise, lift, logical, result_shape, select
 
 _RAD_PER_DEG = float(np.float32(np.pi / 180.0))
 _DEG_PER_RAD = float(np.float32(180.0 / np.pi))
+_TINY = float(np.finfo(np.float32).tiny)
+_HUGE = float(np.finfo(np.float32).max)
 
 
 def f32(g: Graph, x):
@@ -108,7 +110,14 @@ def cross(x, y):
 def normalize(x):
     g = _g(x)
     x = _vec(g, x)
-    return _op(g, "div", x, _op(g, "sqrt", _dot(g, x, x)))
+    squared = _dot(g, x, x)
+    largest = _op(g, "abs", _comp(g, x, 0))
+    for i in range(1, _n(x)):
+        largest = _op(g, "max", largest, _op(g, "abs", _comp(g, x, i)))
+    scaled = _op(g, "div", x, largest)
+    in_range = logical(g, "and", (_cmp(g, "ge", squared, _TINY), _cmp(g, "le", squared, _HUGE)))
+    return select(g, in_range, _op(g, "div", x, _op(g, "sqrt", squared)),
+                  _op(g, "div", scaled, _op(g, "sqrt", _dot(g, scaled, scaled))))
 
 
 def faceforward(N, I, Nref):
@@ -146,7 +155,9 @@ def abs(x):
 
 
 def sign(x):
-    return _unary("sign")(x)
+    g = _g(x)
+    x = f32(g, x)
+    return select(g, _cmp(g, "gt", x, 0.0), 1.0, select(g, _cmp(g, "lt", x, 0.0), -1.0, _op(g, "add", x, 0.0)))
 
 
 def floor(x):
@@ -155,6 +166,45 @@ def floor(x):
 
 def ceil(x):
     return _unary("ceil")(x)
+
+
+def modf(x):
+    g = _g(x)
+    x = f32(g, x)
+    whole = _op(g, "trunc", x)
+    return _op(g, "sub", x, whole), whole
+
+
+def isnan(x):
+    g = _g(x)
+    x = f32(g, x)
+    return _cmp(g, "ne", x, x)
+
+
+def isinf(x):
+    g = _g(x)
+    return _cmp(g, "eq", _op(g, "abs", f32(g, x)), float("inf"))
+
+
+def _float64(g, x):
+    """x rounded to float32, then widened to float64 (exact), as _args.in_float64 does."""
+    x = f32(g, x)
+    if isinstance(x, Sym):
+        return x.astype(np.float64)
+    return x if isinstance(x, float) else np.asarray(x, np.float64)
+
+
+def _in_float64(op):
+    def f(x):
+        g = _g(x)
+        return elementwise(g, op, (_float64(g, x),), dt=F8).astype(np.float32)
+    return f
+
+
+def fma(a, b, c):
+    g = _g(a, b, c)
+    a, b, c = (_float64(g, v) for v in (a, b, c))
+    return elementwise(g, "add", (elementwise(g, "mul", (a, b), dt=F8), c), dt=F8).astype(np.float32)
 
 
 def fract(x):
@@ -184,12 +234,17 @@ def clamp(x, minVal, maxVal):
     return _op(g, "min", _op(g, "max", f32(g, x), f32(g, minVal)), f32(g, maxVal))
 
 
+def _is_bool(x) -> bool:
+    return x.dt == B if isinstance(x, Sym) else np.asarray(x).dtype == np.bool_
+
+
 def mix(x, y, a):
     g = _g(x, y, a)
-    x, y = f32(g, x), f32(g, y)
-    if (isinstance(a, Sym) and a.dt == B) or (not isinstance(a, Sym) and np.asarray(a).dtype == np.bool_):
+    if _is_bool(a):
+        if not (_is_bool(x) and _is_bool(y)):
+            x, y = f32(g, x), f32(g, y)
         return select(g, a, y, x)
-    a = f32(g, a)
+    x, y, a = f32(g, x), f32(g, y), f32(g, a)
     return _op(g, "add", _op(g, "mul", x, _op(g, "sub", 1.0, a)), _op(g, "mul", y, a))
 
 
@@ -231,6 +286,66 @@ def atan(y, x=None):
     if x is None:
         return _op(g, "atan", f32(g, y))
     return _op(g, "atan2", f32(g, y), f32(g, x))
+
+
+def _relational(op):
+    def f(x, y):
+        g = _g(x, y)
+        if _is_bool(x) and _is_bool(y):
+            if op not in ("eq", "ne"):
+                raise TypeError("x: expected a float, int, uint value, got dtype bool")
+            return elementwise(g, op, (x, y), dt=B)
+        return _cmp(g, op, f32(g, x), f32(g, y))
+    return f
+
+
+lessThan, lessThanEqual, greaterThan, greaterThanEqual, equal, notEqual = (
+    _relational(op) for op in ("lt", "le", "gt", "ge", "eq", "ne"))
+
+
+def _bvec(x):
+    if not isinstance(x, Sym) or x.dt != B:
+        raise TypeError(f"x: expected a bool vector, got {x!r}")
+    if x.vshape == ():
+        raise Unsupported("any/all/not of a (k,) array (eager treats it as one k-component vector)")
+    return x
+
+
+def _reduce(op):
+    def f(x):
+        r = getattr(_bvec(x), op)(axis=-1)
+        return Sym(r.g, r.ids.reshape(1), B)
+    return f
+
+
+any, all = _reduce("any"), _reduce("all")
+
+
+def not_(x):
+    x = _bvec(x)
+    return logical(x.g, "not", (x,))
+
+
+def mul(a, b, kind=None):
+    g = _g(a, b)
+    if isinstance(a, Sym) == isinstance(b, Sym) or kind == "mat*mat":
+        raise Unsupported("a per-fragment matrix (mul of two per-fragment values)")
+    kind = kind or ("mat*vec" if isinstance(b, Sym) else "vec*mat")
+    m, v = (a, b) if kind == "mat*vec" else (b, a)
+    if isinstance(m, Sym):
+        raise Unsupported("a per-fragment matrix")
+    m = np.asarray(m, np.float32)
+    if m.ndim != 2:
+        raise Unsupported(f"mul with a {m.shape} array of matrices")
+    cols, rows = m.shape
+    if kind == "mat*vec":
+        v = _vec(g, v, (cols,))
+        acc = _op(g, "mul", m[0], _comp(g, v, 0))
+        for i in range(1, cols):
+            acc = _op(g, "add", acc, _op(g, "mul", m[i], _comp(g, v, i)))
+        return acc
+    v = _vec(g, v, (rows,))
+    return _concatenate([_dot(g, v, m[i]) for i in range(cols)], axis=-1)
 
 
 def _construct(n, args):
@@ -372,10 +487,16 @@ def texture_where(sampler, P, mask, fill=0.0):
 _NAMES = ["dot", "length", "distance", "cross", "normalize", "faceforward", "reflect", "refract",
           "abs", "sign", "floor", "ceil", "fract", "mod", "min", "max", "clamp", "mix", "step",
           "smoothstep", "pow", "inversesqrt", "radians", "degrees", "atan", "vec2", "vec3", "vec4",
-          "dFdx", "dFdy", "fwidth", "texture", "textureGrad", "textureLod", "texture_where"]
+          "dFdx", "dFdy", "fwidth", "texture", "textureGrad", "textureLod", "texture_where",
+          "modf", "isnan", "isinf", "fma", "lessThan", "lessThanEqual", "greaterThan",
+          "greaterThanEqual", "equal", "notEqual", "any", "all", "not_", "mul"]
 for _name in _NAMES:
     _trace.register(_name, globals()[_name])
-for _name, _op_name in (("exp", "exp"), ("exp2", "exp2"), ("log", "log"), ("log2", "log2"),
-                        ("sqrt", "sqrt"), ("sin", "sin"), ("cos", "cos"), ("tan", "tan"),
-                        ("asin", "asin"), ("acos", "acos")):
+for _name, _op_name in (("sqrt", "sqrt"), ("sin", "sin"), ("cos", "cos"), ("tan", "tan"),
+                        ("asin", "asin"), ("acos", "acos"), ("trunc", "trunc"), ("round", "rint"),
+                        ("roundEven", "rint")):
     _trace.register(_name, _unary(_op_name))
+for _name, _op_name in (("exp", "exp"), ("exp2", "exp2"), ("log", "log"), ("log2", "log2"),
+                        ("sinh", "sinh"), ("cosh", "cosh"), ("tanh", "tanh"), ("asinh", "asinh"),
+                        ("acosh", "acosh"), ("atanh", "atanh")):
+    _trace.register(_name, _in_float64(_op_name))

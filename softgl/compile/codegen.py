@@ -26,7 +26,9 @@ _CALL = {"sqrt": "np.sqrt", "exp": "np.exp", "exp2": "np.exp2", "log": "np.log",
          "sin": "np.sin", "cos": "np.cos", "tan": "np.tan", "asin": "np.arcsin", "acos": "np.arccos",
          "atan": "np.arctan", "atan2": "np.arctan2", "floor": "np.floor", "ceil": "np.ceil",
          "sign": "np.sign", "abs": "np.abs", "min": "np.minimum", "max": "np.maximum",
-         "npow": "np.power", "gpow": "gpow"}
+         "npow": "np.power", "gpow": "gpow", "trunc": "np.trunc", "rint": "np.rint", "sinh": "np.sinh",
+         "cosh": "np.cosh", "tanh": "np.tanh", "asinh": "np.arcsinh", "acosh": "np.arccosh",
+         "atanh": "np.arctanh"}
 _TYPE = {"f4": "np.float32", "f8": "np.float64"}
 
 

@@ -349,7 +349,9 @@ _NUMPY = {"add": np.add, "sub": np.subtract, "mul": np.multiply, "div": np.true_
           "floor": np.floor, "ceil": np.ceil, "sign": np.sign, "min": np.minimum, "max": np.maximum,
           "npow": np.power, "gpow": _gpow, "lt": np.less, "le": np.less_equal, "gt": np.greater,
           "ge": np.greater_equal, "eq": np.equal, "ne": np.not_equal, "and": np.logical_and,
-          "or": np.logical_or, "xor": np.logical_xor, "not": np.logical_not}
+          "or": np.logical_or, "xor": np.logical_xor, "not": np.logical_not, "trunc": np.trunc,
+          "rint": np.rint, "sinh": np.sinh, "cosh": np.cosh, "tanh": np.tanh, "asinh": np.arcsinh,
+          "acosh": np.arccosh, "atanh": np.arctanh}
 
 
 def _concrete(op, xs, dt, out_dt):
