@@ -20,8 +20,13 @@ def as_float32(name: str, x) -> np.ndarray:
 
 
 def as_vector(name: str, x, sizes=(1, 2, 3, 4)) -> np.ndarray:
-    """Return ``x`` as a float32 array whose last axis is a GLSL vector size."""
+    """Return ``x`` as a float32 array whose last axis is a GLSL vector size.
+
+    Where a float is allowed (1 in ``sizes``), a scalar (a uniform float) is shape ``(1,)``.
+    """
     a = as_float32(name, x)
+    if a.ndim == 0 and 1 in sizes:
+        a = a.reshape(1)
     if a.ndim == 0 or a.shape[-1] not in sizes:
         got = "a scalar" if a.ndim == 0 else f"last axis {a.shape[-1]}"
         raise ValueError(f"{name}: expected shape (..., n) with n in {sizes}, got {got}")
