@@ -39,33 +39,48 @@ def context():
     return ctx
 
 
-_FORMATS = {1: "1f", 2: "2f", 3: "3f", 4: "4f"}
-_TYPES = {1: "float", 2: "vec2", 3: "vec3", 4: "vec4"}
+_PREFIX = {"f": ("", "f"), "i": ("i", "i"), "u": ("u", "u")}   # dtype kind -> (GLSL prefix, moderngl format)
+_DTYPES = {"f": "float32", "i": "int32", "u": "uint32"}
 
 
-def evaluate(expression: str, inputs: dict, components: int = 4, prelude: str = "") -> "np.ndarray":
+def _glsl_type(kind: str, n: int) -> str:
+    scalar = {"f": "float", "i": "int", "u": "uint"}[kind]
+    return scalar if n == 1 else f"{_PREFIX[kind][0]}vec{n}"
+
+
+def evaluate(expression: str, inputs: dict, components: int = 4, prelude: str = "",
+             result: str = "float32", version: int = 330) -> "np.ndarray":
     """Evaluate a GLSL expression per element on llvmpipe, through transform feedback.
 
-    ``inputs`` maps attribute names to ``(n, k)`` float32 arrays (k in 1..4); the
-    expression may use them by name (and anything declared in ``prelude``, such as
-    uniforms, set them on the returned program's context yourself). Returns the
-    ``(n, components)`` float32 results exactly as the driver computed them.
+    ``inputs`` maps attribute names to ``(n, k)`` float32, int32 or uint32 arrays (k in
+    1..4; float, int, uint attributes); the expression may use them by name (and anything
+    declared in ``prelude``, such as uniforms, set them on the returned program's context
+    yourself). ``result`` is the dtype of the ``components``-wide output ("float32",
+    "int32" or "uint32"); ``version`` the ``#version`` line. Returns the ``(n, components)``
+    results exactly as the driver computed them.
     """
     import numpy as np
 
     ctx = context()
-    arrays = {k: np.ascontiguousarray(v, dtype=np.float32) for k, v in inputs.items()}
-    n = len(next(iter(arrays.values())))
-    decls = "".join(f"in {_TYPES[a.shape[1]]} {k};\n" for k, a in arrays.items())
-    source = (f"#version 330\n{prelude}\n{decls}out {_TYPES[components]} r;\n"
+    arrays = {}
+    for k, v in inputs.items():
+        a = np.asarray(v)
+        kind = a.dtype.kind if a.dtype.kind in "iu" else "f"
+        arrays[k] = (np.ascontiguousarray(a, _DTYPES[kind]), kind)
+    out_kind = np.dtype(result).kind if np.dtype(result).kind in "iu" else "f"
+    n = len(next(iter(arrays.values()))[0])
+    decls = "".join(f"in {_glsl_type(kind, a.shape[1])} {k};\n" for k, (a, kind) in arrays.items())
+    flat = "flat " if out_kind != "f" else ""
+    source = (f"#version {version}\n{prelude}\n{decls}{flat}out {_glsl_type(out_kind, components)} r;\n"
               f"void main() {{ r = {expression}; }}\n")
     program = ctx.program(vertex_shader=source, varyings=["r"])
-    buffers = [(ctx.buffer(a.tobytes()), _FORMATS[a.shape[1]], k) for k, a in arrays.items() if k in program]
+    buffers = [(ctx.buffer(a.tobytes()), f"{a.shape[1]}{_PREFIX[kind][1]}", k)
+               for k, (a, kind) in arrays.items() if k in program]
     vao = ctx.vertex_array(program, buffers)
     out = ctx.buffer(reserve=n * 4 * components)
     try:
         vao.transform(out, vertices=n)
-        return np.frombuffer(out.read(), np.float32).reshape(n, components).copy()
+        return np.frombuffer(out.read(), _DTYPES[out_kind]).reshape(n, components).copy()
     finally:
         for buf, _, _ in buffers:
             buf.release()
