@@ -5,9 +5,13 @@ the builtin that pixel evaluates (a per-fragment select, so one kernel covers al
 them). The two framebuffers are compared as uint32 bits, so -0.0 and +0.0 differ, and a
 NaN must be a NaN on both paths.
 """
+import warnings
+
 import numpy as np
+import pytest
 
 import softgl as sg
+from softgl.compile import CompileFallbackWarning
 
 F = np.finfo(np.float32)
 VALUES = np.float32([0.0, -0.0, 1e-45, -1e-45, 1e-40, -3e-39, F.tiny, -F.tiny, 1e-30, 1e-19, 1e-7,
@@ -23,6 +27,8 @@ def _rows():
                            np.stack([VALUES, np.roll(VALUES, 1), np.roll(VALUES, 7), np.roll(VALUES, 3)], 1)])
 
 
+M = np.float32([[1, 2, 3, 4], [0, 1, 0, 0], [-1, 0, 0.5, 0], [0, 0, 0, 3]])
+
 # (name, vec4 -> vec4); booleans become 0.0 / 1.0
 FUNCTIONS = [
     ("exp", sg.exp), ("log", sg.log), ("exp2", sg.exp2), ("log2", sg.log2), ("sign", sg.sign),
@@ -36,7 +42,11 @@ FUNCTIONS = [
     ("isinf", lambda x: np.where(sg.isinf(x), 1.0, 0.0)),
     ("lessThan", lambda x: np.where(sg.lessThan(x, x[..., ::-1]), 1.0, 0.0)),
     ("equal", lambda x: np.where(sg.equal(x, -x), 1.0, 0.0)),
-    ("mul", lambda x: sg.mul(np.float32([[1, 2, 3, 4], [0, 1, 0, 0], [-1, 0, 0.5, 0], [0, 0, 0, 3]]), x, kind="mat*vec")),
+    ("mul", lambda x: sg.mul(M, x, kind="mat*vec")), ("mul.vec*mat", lambda x: sg.mul(x, M, kind="vec*mat")),
+    ("mix.bool", lambda x: sg.mix(x, -x, sg.greaterThan(x, 0.0))),
+    ("any/all/not", lambda x: sg.vec4(*(np.where(b, 1.0, 0.0) for b in (
+        sg.any(sg.lessThanEqual(x, 0.5)), sg.all(sg.greaterThanEqual(x, 0.0)),
+        sg.not_(sg.notEqual(x[..., :2], 1.0)))))),
 ]
 
 
@@ -92,3 +102,24 @@ def test_the_spec_cases_named_in_the_fidelity_audit():
         np.testing.assert_array_equal(color[names.index("normalize3"), tiny], [1, 0, 0, 0])
         two = np.flatnonzero(rows[:, 0] == 2.0)[0]
         assert color[names.index("exp"), two, 0] == np.float32(np.exp(2.0))           # correctly rounded
+
+
+@pytest.mark.parametrize("fn", [sg.floatBitsToInt, lambda x: sg.frexp(x)[1], lambda x: sg.packHalf2x16(sg.vec2(x, x))],
+                         ids=["floatBitsToInt", "frexp", "packHalf2x16"])
+def test_integer_builtins_on_fragment_values_run_eagerly(fn):
+    # the tracer has float and bool values only: an int or uint result means the eager path
+    def vs(v, u):
+        return {"gl_Position": v.a_pos, "v_x": v.a_x}
+
+    def fs(f, u):
+        bits = fn(f.v_x)
+        return sg.vec4(np.where(bits[..., :1] == 0, 1.0, 0.5), 0.0, 0.0, 1.0)
+
+    pos = np.float32([[-1, -1, 0, 1], [1, -1, 0, 1], [0, 1, 0, 1]])
+    prog = sg.Program(vs, fs, flat=("v_x",))
+    fb = sg.Framebuffer(4, 4)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        sg.draw(fb, prog, attributes={"a_pos": pos, "a_x": np.ones((3, 1), np.float32)})
+    assert prog.compiler.failed is not None
+    assert any(issubclass(w.category, CompileFallbackWarning) for w in caught)
