@@ -9,6 +9,9 @@ import warnings
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
 
 import softgl as sg
 from softgl.compile import CompileFallbackWarning
@@ -19,12 +22,12 @@ VALUES = np.float32([0.0, -0.0, 1e-45, -1e-45, 1e-40, -3e-39, F.tiny, -F.tiny, 1
                      F.max, -F.max, np.inf, -np.inf, np.nan])
 
 
-def _rows():
-    zero = np.zeros_like(VALUES)
-    return np.concatenate([np.stack([VALUES, zero, -zero, VALUES], 1),
-                           np.stack([VALUES, VALUES, VALUES, zero + 1], 1),
-                           np.stack([VALUES, zero - 1, zero + 2, -VALUES], 1),
-                           np.stack([VALUES, np.roll(VALUES, 1), np.roll(VALUES, 7), np.roll(VALUES, 3)], 1)])
+def _rows(values):
+    zero = np.zeros_like(values)
+    return np.concatenate([np.stack([values, zero, -zero, values], 1),
+                           np.stack([values, values, values, zero + 1], 1),
+                           np.stack([values, zero - 1, zero + 2, -values], 1),
+                           np.stack([values, np.roll(values, 1), np.roll(values, 7), np.roll(values, 3)], 1)])
 
 
 M = np.float32([[1, 2, 3, 4], [0, 1, 0, 0], [-1, 0, 0.5, 0], [0, 0, 0, 3]])
@@ -50,8 +53,8 @@ FUNCTIONS = [
 ]
 
 
-def _draw(compile_mode):
-    rows = _rows()
+def _draw(compile_mode, values=VALUES):
+    rows = _rows(values)
     n_in, n_fn = len(rows), len(FUNCTIONS)
     xs, ys = np.meshgrid(np.arange(n_in), np.arange(n_fn))
     xs, ys = xs.ravel(), ys.ravel()
@@ -81,15 +84,25 @@ def _draw(compile_mode):
     return fb.color, rows, prog
 
 
-def test_eager_and_compiled_agree_bit_for_bit():
-    eager, rows, _ = _draw(False)
-    compiled, _, prog = _draw(True)
+def _assert_same_bits(values):
+    eager, rows, _ = _draw(False, values)
+    compiled, _, prog = _draw(True, values)
     assert prog.compiler.failed is None
     nan_e, nan_c = np.isnan(eager), np.isnan(compiled)
     same = np.where(nan_e | nan_c, nan_e == nan_c, eager.view(np.uint32) == compiled.view(np.uint32))
     bad = [(FUNCTIONS[j][0], rows[i].tolist(), eager[j, i].tolist(), compiled[j, i].tolist())
            for j, i in zip(*np.nonzero(~same.all(axis=-1)))]
     assert not bad, bad[:10]
+
+
+def test_eager_and_compiled_agree_bit_for_bit():
+    _assert_same_bits(VALUES)
+
+
+@settings(max_examples=15)
+@given(hnp.arrays(np.float32, len(VALUES), elements=st.floats(width=32, allow_nan=True, allow_subnormal=True)))
+def test_eager_and_compiled_agree_on_any_float32(values):
+    _assert_same_bits(values)          # one kernel: the inputs are flat varyings, not constants
 
 
 def test_the_spec_cases_named_in_the_fidelity_audit():

@@ -76,7 +76,9 @@ def test_pow_negative_base_is_nan():
 
 def test_nan_propagates_per_element_without_touching_neighbours():
     x = np.array([[np.nan, 1.0, 2.0], [1.0, 2.0, 3.0]], np.float32)
-    for f in (sg.normalize, sg.fract, sg.sqrt, sg.sin):
+    for f in (sg.normalize, sg.fract, sg.sqrt, sg.sin, sg.sinh, sg.tanh, sg.exp, sg.log, sg.trunc, sg.round,
+              sg.sign, lambda x: sg.modf(x)[0], lambda x: sg.fma(x, x, 1.0),
+              lambda x: sg.mul(np.eye(3, dtype=np.float32), x, kind="mat*vec")):
         r = f(x)
         assert np.isnan(r[0, 0]) and np.isfinite(r[1]).all()
 
@@ -86,6 +88,7 @@ def test_angle_conversion_round_trips(x):
     np.testing.assert_allclose(sg.degrees(sg.radians(x)), x, rtol=1e-6, atol=1e-37)  # subnormals lose bits
 
 
-@given(st.sampled_from([sg.sin, sg.cos, sg.exp2, sg.sqrt, sg.fract, sg.abs]))
+@given(st.sampled_from([sg.sin, sg.cos, sg.exp2, sg.sqrt, sg.fract, sg.abs, sg.sinh, sg.trunc, sg.roundEven,
+                        sg.sign, sg.log2]))
 def test_results_are_float32_for_float64_input(f):
     assert f(np.linspace(0, 1, 5)).dtype == np.float32
