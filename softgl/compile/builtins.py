@@ -2,7 +2,12 @@
 
 Each one builds, per component, the same float32 operations in the same order as its eager
 numpy version (softgl/glsl/*.py), so that the compiled kernel rounds exactly as the eager
-path does wherever numba and numpy use the same scalar arithmetic.
+path does wherever numba and numpy use the same scalar arithmetic; the functions the eager
+path evaluates in float64 (``_args.in_float64``: exp, log, the hyperbolic functions, fma)
+are float64 nodes here too. The tracer's values are float32, float64 or bool, so builtins
+with int or uint results (bit casts, frexp, packing, §8.8) have no twin: a shader that
+calls them on per-fragment values runs eagerly. Matrices are uniforms (concrete), so
+``mul`` is the only matrix function with a twin.
 """
 from __future__ import annotations
 

@@ -3,10 +3,12 @@
 Tolerance. +, -, *, /, sqrt, comparisons and selects are IEEE float32 in both paths and
 numba runs without fast-math (no FMA contraction, no reassociation), and the kernel
 interpolates varyings with fragments._interpolate's float64 expressions, so shaders made
-of those are bit-identical (asserted below). Transcendentals (pow, exp, log, sin, ...)
-come from numpy's SIMD float32 loops on the eager path and from libm through LLVM in the
-kernel; they may differ by an ulp or so, which later operations can amplify, so images
-are compared with atol 1e-5 (about 1/6000 of an 8-bit step) and rtol 1e-5.
+of those are bit-identical (asserted below). exp, exp2, log, log2 and the hyperbolic
+functions are evaluated in float64 and rounded once on both paths, and agree bit for bit
+too (test_builtin_bits.py). Other transcendentals (pow, sin, cos, ...) come from numpy's
+SIMD float32 loops on the eager path and from libm through LLVM in the kernel; they may
+differ by an ulp or so, which later operations can amplify, so images are compared with
+atol 1e-5 (about 1/6000 of an 8-bit step) and rtol 1e-5.
 """
 import warnings
 
