@@ -38,7 +38,12 @@ CASES = [
     # GLSL builtins: shapes, dtypes
     ("dot-size-mismatch", lambda: sg.dot(np.ones(3), np.ones(2)), ValueError, ["components"]),
     ("dot-5-components", lambda: sg.dot(np.ones(5), np.ones(5)), ValueError, ["x", "(..., n)"]),
-    ("dot-scalar", lambda: sg.dot(1.0, 1.0), ValueError, ["scalar"]),
+    ("cross-scalar", lambda: sg.cross(1.0, 1.0), ValueError, ["scalar"]),   # dot(float, float) is GLSL
+    ("mul-ambiguous", lambda: sg.mul(np.ones((4, 4)), np.ones((4, 4))), ValueError, ["kind"]),
+    ("determinant-3x2", lambda: sg.determinant(np.ones((3, 2))), ValueError, ["m", "square"]),
+    ("bitcount-float", lambda: sg.bitCount(np.ones(3, F32)), TypeError, ["value", "dtype"]),
+    ("lessthan-bool", lambda: sg.lessThan(np.ones(3, bool), np.ones(3, bool)), TypeError, ["x", "bool"]),
+    ("pack-size", lambda: sg.packUnorm4x8(np.ones(2, F32)), ValueError, ["v", "(..., n)"]),
     ("dot-string", lambda: sg.dot(np.array(["a", "b"]), V3), TypeError, ["x", "dtype"]),
     ("cross-vec2", lambda: sg.cross(np.ones(2), np.ones(2)), ValueError, ["x"]),
     ("cross-broadcast", lambda: sg.cross(np.ones((2, 3)), np.ones((3, 3))), ValueError, ["broadcast"]),

@@ -22,30 +22,33 @@ def test_normalize_zero_matches_llvmpipe(gl):
     assert np.isnan(llvmpipe.evaluate("normalize(v)", {"v": z}, 3)).all()
 
 
-def test_normalize_denormal_vector_is_nan_as_documented():
-    """softgl.glsl.geometric.normalize documents: denormal vectors give NaN 'as on hardware
-    that flushes'; llvmpipe (FTZ/DAZ) returns NaN in every component (measured)."""
+def test_normalize_denormal_vector_keeps_its_direction():
+    """A non-zero vector has a direction however small: where dot(x, x) underflows,
+    softgl.glsl.geometric.normalize divides by the largest |component| first (issue 15)."""
     v = np.array([[1e-40, 0, 0], [1e-40, 1e-40, 0], [-1e-45, 0, 0]], F32)
-    assert np.isnan(sg.normalize(v)).all()
+    h = np.float32(1) / np.sqrt(np.float32(2))
+    assert_bits_equal(sg.normalize(v), np.array([[1, 0, 0], [h, h, 0], [-1, 0, 0]], F32))
 
 
 def test_normalize_denormal_vector_llvmpipe_is_nan(gl):
-    """The oracle for the case above: llvmpipe gives all-NaN for denormal vectors."""
+    """llvmpipe (FTZ/DAZ) gives all-NaN for denormal vectors; softgl deliberately does
+    not follow it there (the case above)."""
     v = np.array([[1e-40, 0, 0], [1e-40, 1e-40, 0]], F32)
     assert np.isnan(llvmpipe.evaluate("normalize(v)", {"v": v}, 3)).all()
 
 
 def test_normalize_tiny_normal_vector_keeps_direction():
-    """(1e-20, 0, 0): dot = 1e-40 is a denormal; softgl keeps gradual underflow and returns
-    ~(1, 0, 0) (length error < 1e-5), and the zero components stay exactly 0."""
-    out = sg.normalize(np.array([1e-20, 0, 0], F32))
-    assert abs(out[0] - 1) < 1e-5 and out[1] == 0 and out[2] == 0
+    """(1e-20, 0, 0): dot = 1e-40 is a denormal, so the vector is rescaled first: exactly
+    (1, 0, 0)."""
+    assert_bits_equal(sg.normalize(np.array([1e-20, 0, 0], F32)), np.array([1, 0, 0], F32))
 
 
-def test_normalize_huge_vector_overflows_to_zero():
-    """(1e30, 0, 0): dot overflows to inf, x / inf = 0: the zero vector (IEEE; llvmpipe
-    gives the same, measured). A 'unit' result is not guaranteed for |x| > ~1.8e19."""
-    assert (sg.normalize(np.array([1e30, 0, 0], F32)) == 0).all()
+def test_normalize_huge_vector_is_a_unit_vector():
+    """(1e30, 0, 0): dot overflows to inf, so the vector is rescaled first: (1, 0, 0)
+    (llvmpipe returns x / inf = 0 there)."""
+    assert_bits_equal(sg.normalize(np.array([1e30, 0, 0], F32)), np.array([1, 0, 0], F32))
+    assert_bits_equal(sg.normalize(np.array([-3e38, 3e38, 0], F32)),
+                      np.array([-1, 1, 0], F32) / np.sqrt(np.float32(2)))
 
 
 def test_normalize_nan_lane_isolated():
