@@ -15,7 +15,7 @@ import numpy as np
 
 from ..glsl import _trace
 from ..glsl._trace import Unsupported
-from .sym import B, F4, F8, Graph, Sym, _concatenate, _sym_graph, elementwise, lift, logical, result_shape, select
+from .sym import B, F4, F8, Graph, Sym, _concatenate, _sym_graph, elementwise, lift, logical, select
 
 _RAD_PER_DEG = float(np.float32(np.pi / 180.0))
 _DEG_PER_RAD = float(np.float32(180.0 / np.pi))
@@ -333,9 +333,10 @@ def not_(x):
 
 def mul(a, b, kind=None):
     g = _g(a, b)
+    if kind is None:     # a per-fragment operand has two axes (k, n): eager needs the kind too
+        raise ValueError("kind: a per-fragment operand needs kind= 'mat*vec' or 'vec*mat'")
     if isinstance(a, Sym) == isinstance(b, Sym) or kind == "mat*mat":
         raise Unsupported("a per-fragment matrix (mul of two per-fragment values)")
-    kind = kind or ("mat*vec" if isinstance(b, Sym) else "vec*mat")
     m, v = (a, b) if kind == "mat*vec" else (b, a)
     if isinstance(m, Sym):
         raise Unsupported("a per-fragment matrix")
