@@ -333,8 +333,8 @@ def not_(x):
 
 def mul(a, b, kind=None):
     g = _g(a, b)
-    if kind is None:     # a per-fragment operand has two axes (k, n): eager needs the kind too
-        raise ValueError("kind: a per-fragment operand needs kind= 'mat*vec' or 'vec*mat'")
+    if kind not in ("mat*vec", "vec*mat", "mat*mat"):  # a per-fragment operand has two axes (k, n)
+        raise ValueError(f"kind: a per-fragment operand needs kind='mat*vec' or 'vec*mat', got {kind!r}")
     if isinstance(a, Sym) == isinstance(b, Sym) or kind == "mat*mat":
         raise Unsupported("a per-fragment matrix (mul of two per-fragment values)")
     m, v = (a, b) if kind == "mat*vec" else (b, a)
