@@ -77,9 +77,12 @@ def normalize(x):
     x = as_vector("x", x)
     with quiet():
         squared = _dot(x, x)
-        scaled = x / np.max(np.abs(x), axis=-1, keepdims=True)
-        in_range = (squared >= _TINY) & (squared <= _HUGE)
-        return np.where(in_range, x / np.sqrt(squared), scaled / np.sqrt(_dot(scaled, scaled)))
+        out = x / np.sqrt(squared)
+        rescale = ~((squared >= _TINY) & (squared <= _HUGE))[..., 0]
+        if rescale.any():
+            y = x[rescale] / np.max(np.abs(x[rescale]), axis=-1, keepdims=True)
+            out[rescale] = y / np.sqrt(_dot(y, y))
+        return out
 
 
 @traceable
