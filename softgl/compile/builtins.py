@@ -3,8 +3,8 @@
 Each one builds, per component, the same float32 operations in the same order as its eager
 numpy version (softgl/glsl/*.py), so that the compiled kernel rounds exactly as the eager
 path does wherever numba and numpy use the same scalar arithmetic; the functions the eager
-path evaluates in float64 (``_args.in_float64``: exp, log, the hyperbolic functions, fma)
-are float64 nodes here too. The tracer's values are float32, float64 or bool, so builtins
+path evaluates in float64 (``_args.in_float64``: the trigonometric, hyperbolic and
+exponential functions, pow, fma) are float64 nodes here too. The tracer's values are float32, float64 or bool, so builtins
 with int or uint results (bit casts, frexp, packing, §8.8) have no twin: a shader that
 calls them on per-fragment values runs eagerly. Matrices are uniforms (concrete), so
 ``mul`` is the only matrix function with a twin.
@@ -268,7 +268,7 @@ def smoothstep(edge0, edge1, x):
 
 def pow(x, y):
     g = _g(x, y)
-    return _op(g, "gpow", f32(g, x), f32(g, y))
+    return elementwise(g, "gpow", (_float64(g, x), _float64(g, y)), dt=F8).astype(np.float32)
 
 
 def inversesqrt(x):
@@ -289,8 +289,8 @@ def degrees(radians):
 def atan(y, x=None):
     g = _g(y, x)
     if x is None:
-        return _op(g, "atan", f32(g, y))
-    return _op(g, "atan2", f32(g, y), f32(g, x))
+        return _in_float64("atan")(y)
+    return elementwise(g, "atan2", (_float64(g, y), _float64(g, x)), dt=F8).astype(np.float32)
 
 
 def _relational(op):
@@ -498,11 +498,10 @@ _NAMES = ["dot", "length", "distance", "cross", "normalize", "faceforward", "ref
           "greaterThanEqual", "equal", "notEqual", "any", "all", "not_", "mul"]
 for _name in _NAMES:
     _trace.register(_name, globals()[_name])
-for _name, _op_name in (("sqrt", "sqrt"), ("sin", "sin"), ("cos", "cos"), ("tan", "tan"),
-                        ("asin", "asin"), ("acos", "acos"), ("trunc", "trunc"), ("round", "rint"),
-                        ("roundEven", "rint")):
+for _name, _op_name in (("sqrt", "sqrt"), ("trunc", "trunc"), ("round", "rint"), ("roundEven", "rint")):
     _trace.register(_name, _unary(_op_name))
 for _name, _op_name in (("exp", "exp"), ("exp2", "exp2"), ("log", "log"), ("log2", "log2"),
+                        ("sin", "sin"), ("cos", "cos"), ("tan", "tan"), ("asin", "asin"), ("acos", "acos"),
                         ("sinh", "sinh"), ("cosh", "cosh"), ("tanh", "tanh"), ("asinh", "asinh"),
                         ("acosh", "acosh"), ("atanh", "atanh")):
     _trace.register(_name, _in_float64(_op_name))

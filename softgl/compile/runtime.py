@@ -22,7 +22,7 @@ _NAN32 = np.float32(np.nan)
 
 @njit
 def gpow(x, y):
-    """softgl.glsl.pow: NaN for x < 0, else IEEE pow (float32)."""
+    """softgl.glsl.pow: NaN for x < 0, else IEEE pow (in float64 there, as softgl.glsl.pow)."""
     if x < 0:
         return _NAN32
     return np.power(x, y)

@@ -2,14 +2,15 @@
 
 Component-wise on any shape; float32 in, float32 out. Out-of-domain inputs
 (``asin(2)``, ``acosh(0.5)``, ``atanh(2)``) give NaN, as GLSL leaves them undefined.
-The hyperbolic functions are evaluated in float64 and rounded once (``_args.in_float64``),
-as the compiled kernels evaluate them, so both paths give the same bits.
+The transcendental functions are evaluated in float64 and rounded once to float32
+(``_args.in_float64``), as the compiled kernels evaluate them, so both paths give the
+same, correctly rounded bits (float32 libraries differ in the last one).
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ._args import as_float32, broadcast, in_float64, quiet
+from ._args import as_float32, broadcast, in_float64
 from ._trace import traceable
 
 _DEG_PER_RAD = np.float32(180.0 / np.pi)
@@ -31,36 +32,31 @@ def degrees(radians):
 @traceable
 def sin(angle):
     """Sine, component-wise (§8.1)."""
-    with quiet():
-        return np.sin(as_float32("angle", angle))
+    return in_float64(np.sin, as_float32("angle", angle))
 
 
 @traceable
 def cos(angle):
     """Cosine, component-wise (§8.1)."""
-    with quiet():
-        return np.cos(as_float32("angle", angle))
+    return in_float64(np.cos, as_float32("angle", angle))
 
 
 @traceable
 def tan(angle):
     """Tangent, component-wise (§8.1)."""
-    with quiet():
-        return np.tan(as_float32("angle", angle))
+    return in_float64(np.tan, as_float32("angle", angle))
 
 
 @traceable
 def asin(x):
     """Arc sine in [-pi/2, pi/2]; NaN where |x| > 1 (undefined in §8.1)."""
-    with quiet():
-        return np.arcsin(as_float32("x", x))
+    return in_float64(np.arcsin, as_float32("x", x))
 
 
 @traceable
 def acos(x):
     """Arc cosine in [0, pi]; NaN where |x| > 1 (undefined in §8.1)."""
-    with quiet():
-        return np.arccos(as_float32("x", x))
+    return in_float64(np.arccos, as_float32("x", x))
 
 
 @traceable
@@ -70,11 +66,10 @@ def atan(y, x=None):
     ``atan(0, 0)`` is undefined in GLSL; here it is atan2's ±0 or ±pi.
     """
     y = as_float32("y", y)
-    with quiet():
-        if x is None:
-            return np.arctan(y)
-        y, x = broadcast(y=y, x=as_float32("x", x))
-        return np.arctan2(y, x)
+    if x is None:
+        return in_float64(np.arctan, y)
+    y, x = broadcast(y=y, x=as_float32("x", x))
+    return in_float64(np.arctan2, y, x)[()]
 
 
 @traceable

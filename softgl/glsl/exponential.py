@@ -2,9 +2,9 @@
 
 Component-wise on any shape; float32 in, float32 out. Where GLSL leaves a result
 undefined, softgl returns NaN (documented per function) so that bad math is visible.
-``exp``, ``exp2``, ``log`` and ``log2`` are evaluated in float64 and rounded once to
-float32 (``_args.in_float64``), on the eager path and in compiled kernels alike: the two
-paths' float32 libraries (numpy's SIMD loops, libm) differ in the last bit.
+``pow``, ``exp``, ``exp2``, ``log`` and ``log2`` are evaluated in float64 and rounded once
+to float32 (``_args.in_float64``), on the eager path and in compiled kernels alike: the
+two paths' float32 libraries (numpy's SIMD loops, libm) differ in the last bit.
 """
 from __future__ import annotations
 
@@ -12,6 +12,10 @@ import numpy as np
 
 from ._args import as_float32, broadcast, in_float64, quiet
 from ._trace import traceable
+
+
+def _pow(x, y):
+    return np.where(x < 0, np.nan, np.power(x, y))
 
 
 @traceable
@@ -27,8 +31,7 @@ def pow(x, y):
     (np.float32(nan), np.float32(1024.0))
     """
     x, y = broadcast(x=as_float32("x", x), y=as_float32("y", y))
-    with quiet():
-        return np.where(x < 0, np.float32(np.nan), np.power(x, y)).astype(np.float32)[()]
+    return in_float64(_pow, x, y)[()]
 
 
 @traceable

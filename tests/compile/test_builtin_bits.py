@@ -37,6 +37,8 @@ FUNCTIONS = [
     ("exp", sg.exp), ("log", sg.log), ("exp2", sg.exp2), ("log2", sg.log2), ("sign", sg.sign),
     ("trunc", sg.trunc), ("round", sg.round), ("roundEven", sg.roundEven), ("sinh", sg.sinh),
     ("cosh", sg.cosh), ("tanh", sg.tanh), ("asinh", sg.asinh), ("acosh", sg.acosh), ("atanh", sg.atanh),
+    ("sin", sg.sin), ("cos", sg.cos), ("tan", sg.tan), ("asin", sg.asin), ("acos", sg.acos), ("atan", sg.atan),
+    ("atan2", lambda x: sg.atan(x, x[..., ::-1])), ("pow", lambda x: sg.pow(x, x[..., ::-1])),
     ("abs", sg.abs), ("floor", sg.floor), ("fract", sg.fract), ("sqrt", sg.sqrt),
     ("modf.fract", lambda x: sg.modf(x)[0]), ("modf.whole", lambda x: sg.modf(x)[1]),
     ("fma", lambda x: sg.fma(x, x[..., ::-1], x)),

@@ -3,12 +3,11 @@
 Tolerance. +, -, *, /, sqrt, comparisons and selects are IEEE float32 in both paths and
 numba runs without fast-math (no FMA contraction, no reassociation), and the kernel
 interpolates varyings with fragments._interpolate's float64 expressions, so shaders made
-of those are bit-identical (asserted below). exp, exp2, log, log2 and the hyperbolic
-functions are evaluated in float64 and rounded once on both paths, and agree bit for bit
-too (test_builtin_bits.py). Other transcendentals (pow, sin, cos, ...) come from numpy's
-SIMD float32 loops on the eager path and from libm through LLVM in the kernel; they may
-differ by an ulp or so, which later operations can amplify, so images are compared with
-atol 1e-5 (about 1/6000 of an 8-bit step) and rtol 1e-5.
+of those are bit-identical (asserted below). The transcendental builtins (pow, exp, log,
+sin, ...) are evaluated in float64 and rounded once on both paths, so shaders using them
+are bit-identical too (test_builtin_bits.py checks each builtin). The scenes, whose texture
+lookups run in other code on the two paths, are compared with atol 1e-5 (about 1/6000 of
+an 8-bit step) and rtol 1e-5.
 """
 import warnings
 
@@ -66,10 +65,10 @@ def fs_transcendental(f, u):
     return sg.vec4(sg.fract(e), sg.length(e) / 4.0)
 
 
-def test_transcendental_shader_within_tolerance():
+def test_transcendental_shader_is_bit_identical():
     (ce, _), (cc, _), prog = draw_both(vs, fs_transcendental, ATTRS, UNI)
     assert prog.compiler.failed is None
-    np.testing.assert_allclose(cc, ce, rtol=1e-5, atol=1e-5)
+    np.testing.assert_array_equal(cc, ce)
 
 
 def test_flat_varyings_and_front_facing():
