@@ -1,0 +1,24 @@
+"""The shipped scenes' GLSL twins, run through the front end, render what the Python shaders do."""
+import numpy as np
+import pytest
+
+from softgl.scene import earth, envmap_scene
+from softgl.scene.frame import render_frame, with_glsl_shaders
+from softgl.testing.llvmpipe_frame import psnr
+
+
+def eager(frame):
+    for p in frame.passes:
+        p.program.compile = False
+    return frame
+
+
+@pytest.mark.parametrize("module, scene, min_psnr", [
+    (envmap_scene, envmap_scene.EnvmapScene(width=64, height=64, environment_size=64), 120.0),
+    (earth, earth.EarthScene(width=64, height=64), 80.0),
+], ids=["envmap", "earth"])
+def test_glsl_twin_renders_the_python_image(module, scene, min_psnr):
+    python = render_frame(eager(module.build_frame(scene)))
+    glsl = render_frame(with_glsl_shaders(module.build_frame(scene), compile=False))
+    assert np.isfinite(glsl).all()
+    assert psnr(python, glsl) >= min_psnr
