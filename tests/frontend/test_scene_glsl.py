@@ -22,3 +22,11 @@ def test_glsl_twin_renders_the_python_image(module, scene, min_psnr):
     glsl = render_frame(with_glsl_shaders(module.build_frame(scene), compile=False))
     assert np.isfinite(glsl).all()
     assert psnr(python, glsl) >= min_psnr
+
+
+def test_glsl_envmap_on_softgl_matches_llvmpipe_running_the_same_source(gl):
+    from softgl.testing.llvmpipe_frame import LlvmpipeFrame
+
+    scene = envmap_scene.EnvmapScene(width=96, height=96, environment_size=64)
+    frame = with_glsl_shaders(envmap_scene.build_frame(scene), compile=False)
+    assert psnr(LlvmpipeFrame(frame).render(), render_frame(frame)) >= 40.0
