@@ -28,6 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import progress
+from ..caches import cache_root
 from ..enums import CLAMP_TO_EDGE, MIRRORED_REPEAT, REPEAT
 from ..numba_config import njit, njit_parallel, prange
 from ..texture.cube_faces import MA_AXIS, MA_SIGN, SC_AXIS, SC_SIGN, TC_AXIS, TC_SIGN
@@ -37,9 +39,8 @@ CHUNK_SAMPLES = 1 << 20
 
 
 def default_cache_dir() -> Path:
-    """$SOFTGL_CACHE/ground_truth, else ~/.cache/softgl/ground_truth."""
-    root = os.environ.get("SOFTGL_CACHE") or os.path.join(os.path.expanduser("~"), ".cache", "softgl")
-    return Path(root) / "ground_truth"
+    """``ground_truth/`` under softgl's cache root ($SOFTGL_CACHE, else ~/.cache/softgl)."""
+    return cache_root() / "ground_truth"
 
 
 @njit
@@ -161,21 +162,31 @@ def integrate(mapping, lookup, width: int, height: int, spp: int = 16, seed: int
     coverage = np.empty((len(row_ids), width), np.float64)
     bg = np.asarray(background, np.float64)
     xs = np.arange(width, dtype=np.float64)
-    for y0 in range(0, len(row_ids), step):
-        y1 = min(len(row_ids), y0 + step)
-        ys = row_ids[y0:y1].astype(np.float64)
-        count = (y1 - y0) * width
-        off = jitter_offsets(spp, count, rng)                         # (count, n, 2)
-        px = (np.tile(xs, y1 - y0)[:, None] + off[..., 0] + shift[0]).reshape(-1, 1)
-        py = (np.repeat(ys, width)[:, None] + off[..., 1] + shift[1]).reshape(-1, 1)
-        coords, inside = mapping(px, py)
-        values = lookup(np.asarray(coords, np.float64))
-        inside = np.asarray(inside, bool).reshape(-1)
-        if not textured_background:
-            values = np.where(inside[:, None], values, bg)
-        image[y0:y1] = values.reshape(y1 - y0, width, n, -1).mean(axis=2)
-        coverage[y0:y1] = inside.reshape(y1 - y0, width, n).mean(axis=2)
+    with progress.task(f"ground truth {width}x{height}, {spp}x{spp} samples/pixel",
+                       total=-(-len(row_ids) // step)) as task:
+        for y0 in range(0, len(row_ids), step):
+            _integrate_rows(mapping, lookup, row_ids, y0, min(len(row_ids), y0 + step), xs, spp, rng, shift,
+                            bg, textured_background, image, coverage)
+            task.step("rows")
     return image, coverage
+
+
+def _integrate_rows(mapping, lookup, row_ids, y0, y1, xs, spp, rng, shift, bg, textured_background,
+                    image, coverage) -> None:
+    """Rows ``row_ids[y0:y1]`` of :func:`integrate` into ``image`` and ``coverage``."""
+    width, n = len(xs), spp * spp
+    ys = row_ids[y0:y1].astype(np.float64)
+    count = (y1 - y0) * width
+    off = jitter_offsets(spp, count, rng)                         # (count, n, 2)
+    px = (np.tile(xs, y1 - y0)[:, None] + off[..., 0] + shift[0]).reshape(-1, 1)
+    py = (np.repeat(ys, width)[:, None] + off[..., 1] + shift[1]).reshape(-1, 1)
+    coords, inside = mapping(px, py)
+    values = lookup(np.asarray(coords, np.float64))
+    inside = np.asarray(inside, bool).reshape(-1)
+    if not textured_background:
+        values = np.where(inside[:, None], values, bg)
+    image[y0:y1] = values.reshape(y1 - y0, width, n, -1).mean(axis=2)
+    coverage[y0:y1] = inside.reshape(y1 - y0, width, n).mean(axis=2)
 
 
 def cache_key(params: dict, lookup) -> str:

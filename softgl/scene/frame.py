@@ -15,6 +15,8 @@ import numpy as np
 
 import softgl as sg
 
+from .. import progress
+
 
 @dataclass
 class Pass:
@@ -58,11 +60,14 @@ def render_frame(frame: Frame, stats: dict | None = None) -> np.ndarray:
     """
     fb = sg.Framebuffer(frame.width, frame.height)
     fb.clear(color=frame.clear_color)
-    for p in frame.passes:
-        started = time.perf_counter()
-        sg.draw(fb, p.program, attributes=p.attributes, indices=p.indices, uniforms={**frame.uniforms, **p.uniforms},
-                depth_test=p.depth_test, cull_face=p.cull_face, blend=p.blend)
-        frame.timings[p.name] = time.perf_counter() - started
+    with progress.task(f"render {frame.width}x{frame.height}", total=len(frame.passes)) as task:
+        for p in frame.passes:
+            started = time.perf_counter()
+            sg.draw(fb, p.program, attributes=p.attributes, indices=p.indices,
+                    uniforms={**frame.uniforms, **p.uniforms},
+                    depth_test=p.depth_test, cull_face=p.cull_face, blend=p.blend)
+            frame.timings[p.name] = time.perf_counter() - started
+            task.step(p.name)
     if stats is not None:
         stats["lookups"] = {name: s.lookups for name, s in frame.samplers().items()}
         stats["seconds"] = dict(frame.timings)

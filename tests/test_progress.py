@@ -1,0 +1,65 @@
+"""What softgl says while it works: the compile notice and progress on long work."""
+import sys
+
+import numba
+
+from softgl import progress
+
+
+def _terminal(monkeypatch, delay=0.0):
+    """stderr as a terminal (pytest swaps sys.stderr only when the test starts), no delay."""
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    monkeypatch.setattr(progress, "DELAY_S", delay)
+
+
+def test_progress_shows_each_step_of_the_outermost_task(monkeypatch, capsys):
+    _terminal(monkeypatch)
+    with progress.task("render 8x8", total=2) as task:
+        with progress.task("inner", total=5) as inner:
+            inner.step("ignored")
+        task.step("surface")
+        task.step("halo")
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == 2
+    assert lines[0].startswith("softgl: render 8x8: 1/2 surface") and "2/2 halo" in lines[1]
+
+
+def test_no_progress_when_quiet_or_not_a_terminal(monkeypatch, capsys):
+    _terminal(monkeypatch)
+    progress.set_quiet(True)
+    try:
+        with progress.task("work", total=1) as task:
+            task.step("a")
+    finally:
+        progress.set_quiet(False)
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: False)
+    with progress.task("work", total=1) as task:
+        task.step("a")
+    assert capsys.readouterr().err == ""
+
+
+def test_no_progress_for_short_work(monkeypatch, capsys):
+    _terminal(monkeypatch, delay=60.0)
+    with progress.task("work", total=1) as task:
+        task.step("a")
+    assert capsys.readouterr().err == ""
+
+
+def test_the_first_compilation_is_announced_once_and_counted(capsys, monkeypatch):
+    monkeypatch.setattr(progress._NOTICE, "told", False)
+    before, _ = progress.compile_summary()
+
+    @numba.njit(cache=False)
+    def add_one(x):
+        return x + 1
+
+    @numba.njit(cache=False)
+    def add_two(x):
+        return add_one(x) + 1
+
+    with progress.working_on("the test scene"):
+        assert add_two(1) == 3
+        assert add_two(1.5) == 3.5
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("softgl: compiling numba kernels for the test scene")
+    assert progress.compile_summary()[0] - before == 2     # the outer compilations; add_one is nested
