@@ -13,7 +13,8 @@ values become kernel parameters, so the generated source -- hence the kernel -- 
 same from draw to draw unless the specialisation changes (varying layout, sampler
 kinds, build-time branches). The source is hashed (with the sources of the runtime
 helpers it calls, whose changes numba's cache would not see) and written to
-``$SOFTGL_CACHE`` or ``~/.cache/softgl/kernels``; numba caches the machine code beside it.
+``$SOFTGL_CACHE/kernels`` (default ``~/.cache/softgl/kernels``); numba caches the machine
+code beside it.
 """
 from __future__ import annotations
 
@@ -30,6 +31,7 @@ from pathlib import Path
 import numba
 import numpy as np
 
+from ..caches import cache_root
 from ..glsl import _trace
 from ..glsl._trace import Unsupported, traceable
 from . import codegen, lookups, runtime
@@ -41,8 +43,8 @@ class CompileFallbackWarning(UserWarning):
 
 
 def cache_dir() -> Path:
-    d = os.environ.get("SOFTGL_CACHE")
-    p = Path(d) if d else Path.home() / ".cache" / "softgl" / "kernels"
+    """The generated kernels' folder, ``kernels/`` under softgl's cache root (created)."""
+    p = cache_root() / "kernels"
     p.mkdir(parents=True, exist_ok=True)
     return p
 

@@ -16,12 +16,13 @@ from shaders_py import earth as shader
 from shaders_py import envmap as envmap_shader
 
 from .. import data
+from ..caches import cached_arrays
 from ..io import read_image
-from . import mesh, transforms
+from ..texture import formats, mipmaps, textures
+from . import mesh, procedural, transforms
 from .envmap_scene import FULLSCREEN
 from .frame import Frame, Pass, render_frame
 from .environments import starfield_cube
-from .procedural import cloud_cover, relief_from_hypsometric
 
 DEFAULT_EFFECTS = ("day", "night", "specular", "clouds", "bump", "atmosphere")
 STARS = sg.Sampler(min_filter=sg.LINEAR_MIPMAP_LINEAR, mag_filter=sg.LINEAR, seamless=True,
@@ -62,12 +63,7 @@ class EarthScene:
 
     def __post_init__(self):
         if self.effects is None:
-            effects = list(DEFAULT_EFFECTS)
-            if data.night_lights(self.night_lights) is None:
-                effects.remove("night")
-                self.notes.append("effect 'night' left out: no city-lights image found (install Debian's "
-                                  "xplanet-images or set SOFTGL_NIGHT_LIGHTS)")
-            self.effects = tuple(effects)
+            self.effects = available_effects(DEFAULT_EFFECTS, self.night_lights, self.notes)
 
     def validate(self) -> None:
         unknown = sorted(set(self.effects) - set(shader.EFFECTS))
@@ -93,8 +89,28 @@ class EarthScene:
                                                 np.cos(lat) * np.cos(lon)], np.float32)
 
 
-def _mipmapped(image, srgb=False):
-    return sg.sampler2D(sg.Texture2D(image, mipmaps=True, srgb=srgb), TRILINEAR)
+def available_effects(effects, night_lights: str | None, notes: list) -> tuple[str, ...]:
+    """``effects`` less those whose data is not installed, each left out with a line in ``notes``.
+
+    For a scene's default effects: an effect the user names explicitly and cannot have
+    is an error instead (``validate``).
+    """
+    if "night" in effects and data.night_lights(night_lights) is None:
+        notes.append("effect 'night' left out: no city-lights image found (install Debian's "
+                     "xplanet-images or set SOFTGL_NIGHT_LIGHTS)")
+        return tuple(e for e in effects if e != "night")
+    return tuple(effects)
+
+
+def _mipmapped(name: str, image, sources=(), srgb=False):
+    """A trilinear sampler of the mipmapped texture of ``image()``, which reads ``sources``.
+
+    The texture (decoded levels) is cached on disk, keyed by the source files and the
+    code that builds it, so a warm run neither decodes nor filters the large maps again.
+    """
+    storage = cached_arrays(f"earth-{name}", lambda: sg.Texture2D(image(), mipmaps=True, srgb=srgb).storage(),
+                            sources, code=(procedural, textures, mipmaps, formats), srgb=srgb)
+    return sg.sampler2D(sg.Texture2D.from_storage(storage), TRILINEAR)
 
 
 def _resample_nearest(image: np.ndarray, height: int, width: int) -> np.ndarray:
@@ -103,25 +119,32 @@ def _resample_nearest(image: np.ndarray, height: int, width: int) -> np.ndarray:
     return image[rows][:, cols]
 
 
+def _relief() -> np.ndarray:
+    """Land elevation estimated from ETOPO1's colours, flat over water (see procedural)."""
+    rgb = read_image(data.topography())
+    return procedural.relief_from_hypsometric(rgb, _resample_nearest(data.ocean_mask("5min"), *rgb.shape[:2]))
+
+
 def load_samplers(scene: EarthScene) -> dict:
     """The samplers the scene's effects use, and nothing else."""
     fx = set(scene.effects)
     samplers = {}
     if "day" in fx:
-        samplers["day"] = _mipmapped(read_image(data.blue_marble()), srgb=True)
+        samplers["day"] = _mipmapped("day", lambda: read_image(data.blue_marble()), [data.blue_marble()], srgb=True)
     if "night" in fx:
-        samplers["night"] = _mipmapped(read_image(data.night_lights(scene.night_lights)), srgb=True)
-    if fx & {"specular", "bump"}:
-        water = data.ocean_mask("5min")
+        lights = data.night_lights(scene.night_lights)
+        samplers["night"] = _mipmapped("night", lambda: read_image(lights), [lights], srgb=True)
     if "specular" in fx:
-        samplers["ocean"] = _mipmapped(water[..., None])
+        samplers["ocean"] = _mipmapped("ocean", lambda: data.ocean_mask("5min")[..., None],
+                                       [data.ocean_mask_path("5min")])
     if "bump" in fx:
-        rgb = read_image(data.topography())
-        relief = relief_from_hypsometric(rgb, _resample_nearest(water, *rgb.shape[:2]))
-        samplers["relief"] = _mipmapped(relief)
+        samplers["relief"] = _mipmapped("relief", _relief, [data.topography(), data.ocean_mask_path("5min")])
     if "clouds" in fx:
-        cover = (read_image(scene.clouds_image)[..., :1] if scene.clouds_image else cloud_cover())
-        samplers["clouds"] = _mipmapped(cover)
+        if scene.clouds_image:
+            samplers["clouds"] = _mipmapped("clouds", lambda: read_image(scene.clouds_image)[..., :1],
+                                            [scene.clouds_image])
+        else:
+            samplers["clouds"] = _mipmapped("clouds", procedural.cloud_cover)
     if "stars" in fx:
         samplers["environment"] = sg.samplerCube(sg.TextureCube(starfield_cube(), mipmaps=True), STARS)
     return samplers

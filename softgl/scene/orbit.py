@@ -14,10 +14,12 @@ import numpy as np
 import softgl as sg
 from shaders_py import envmap as envmap_shader
 
+from .. import progress
 from ..envmap.cameras import render_cube_map
 from . import earth, mesh, transforms
 from .frame import Pass, render_frame
 
+DEFAULT_EFFECTS = ("day", "night", "specular", "clouds", "atmosphere", "stars", "mirror")
 MIRROR_SAMPLER = sg.Sampler(min_filter=sg.LINEAR_MIPMAP_LINEAR, mag_filter=sg.LINEAR,
                             wrap_s=sg.CLAMP_TO_EDGE, wrap_t=sg.CLAMP_TO_EDGE, seamless=True)
 
@@ -28,7 +30,7 @@ class OrbitScene:
 
     width: int = 1024
     height: int = 768
-    effects: tuple[str, ...] = ("day", "night", "specular", "clouds", "atmosphere", "stars", "mirror")
+    effects: tuple[str, ...] | None = None   # None: every effect whose data is installed
     time_of_day: float = 15.5
     camera_longitude: float = 15.0
     camera_latitude: float = 20.0
@@ -37,14 +39,21 @@ class OrbitScene:
     orbit_radius: float = 2.0
     orbit_angle: float = -45.0
     cube_size: int = 256
+    night_lights: str | None = None
     stats: dict = field(default_factory=dict, repr=False)
+    notes: list = field(default_factory=list, repr=False)
+
+    def __post_init__(self):
+        if self.effects is None:
+            self.effects = earth.available_effects(DEFAULT_EFFECTS, self.night_lights, self.notes)
 
     def earth(self, width: int, height: int) -> earth.EarthScene:
         fx = tuple(e for e in self.effects if e != "mirror")
         return earth.EarthScene(width=width, height=height, effects=fx, time_of_day=self.time_of_day,
                                 camera_longitude=self.camera_longitude,
                                 camera_latitude=self.camera_latitude,
-                                camera_distance=self.camera_distance, mesh_rings=96, mesh_segments=192)
+                                camera_distance=self.camera_distance, night_lights=self.night_lights,
+                                mesh_rings=96, mesh_segments=192)
 
     def validate(self) -> None:
         self.earth(self.width, self.height).validate()
@@ -60,11 +69,20 @@ def render(scene: OrbitScene) -> np.ndarray:
     main = scene.earth(scene.width, scene.height)
     main.validate()
     samplers = earth.load_samplers(main)
+    mirror = "mirror" in scene.effects
+    with progress.task("render orbit (6 cube faces, then the view)" if mirror else "render orbit",
+                       total=7 if mirror else 1) as task:
+        return _render(scene, main, samplers, task)
+
+
+def _render(scene: OrbitScene, main: earth.EarthScene, samplers: dict, task) -> np.ndarray:
     centre = scene.ball_position()
 
     def render_face(camera, size):
         view = (centre, (camera.projection @ camera.view).astype(np.float32))
-        return render_frame(earth.build_frame(scene.earth(size, size), samplers, view))
+        color = render_frame(earth.build_frame(scene.earth(size, size), samplers, view))
+        task.step("cube face")
+        return color
 
     frame = earth.build_frame(main, samplers)
     if "mirror" in scene.effects:
@@ -78,5 +96,7 @@ def render(scene: OrbitScene) -> np.ndarray:
                                     {"a_position": ball.positions, "a_normal": ball.normals}, ball.indices,
                                     cull_face="back", effect_defines=("EFFECT_REFLECT",),
                                     uniforms={"environment": cube, "model": model}))
-    return render_frame(frame, scene.stats)
+    color = render_frame(frame, scene.stats)
+    task.step("view")
+    return color
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from .cube_mipmaps import average_cube_edges
-from .formats import image_format
+from .formats import Format, image_format
 from .mipmaps import check_chain, downsample, full_chain_length
 
 
@@ -51,6 +51,27 @@ class _Texture:
     def _check_faces(name, level):
         return level
 
+    def storage(self) -> dict[str, np.ndarray]:
+        """The texture as plain arrays (its format as a string), for :meth:`from_storage`; e.g. to cache on disk."""
+        fmt = self.format
+        return {"data": self.data, "sizes": self.sizes, "offsets": self.offsets,
+                "format": np.array(f"{np.dtype(fmt.dtype).str},{fmt.channels},{int(fmt.srgb)}")}
+
+    @classmethod
+    def from_storage(cls, storage: dict):
+        """The texture that :meth:`storage` described, without decoding or filtering anything again."""
+        dtype, channels, srgb = str(storage["format"]).split(",")
+        tex = cls.__new__(cls)
+        tex.format = Format(np.dtype(dtype), int(channels), bool(int(srgb)))
+        tex.data = np.ascontiguousarray(storage["data"], np.float32)
+        tex.sizes = np.ascontiguousarray(storage["sizes"], np.int64)
+        tex.offsets = np.ascontiguousarray(storage["offsets"], np.int64)
+        tex.n_levels = len(tex.sizes)
+        if len(tex.offsets) != tex.faces * tex.n_levels or tex.data.ndim != 2 or tex.data.shape[1] != 4:
+            raise ValueError(f"storage: {len(tex.offsets)} images of {tex.data.shape} texels do not make "
+                             f"a {cls.__name__} of {tex.n_levels} levels")
+        return tex
+
     @property
     def width(self) -> int:
         return int(self.sizes[0, 0])
@@ -64,6 +85,12 @@ class _Texture:
         w, h = self.sizes[d]
         k = self.offsets[face * self.n_levels + d]
         return self.data[k:k + w * h].reshape(h, w, 4)
+
+    def _repr_png_(self) -> bytes:
+        """Level 0 as PNG bytes, so Jupyter shows a texture as its image."""
+        from ..io import png_bytes
+
+        return png_bytes(self.level(0))
 
     def __repr__(self):
         return (f"{type(self).__name__}({self.width}x{self.height}, {self.format.channels}ch "
@@ -110,3 +137,10 @@ class TextureCube(_Texture):
     @property
     def size(self) -> int:
         return self.width
+
+    def _repr_png_(self) -> bytes:
+        """Level 0 as a horizontal cross in GL orientation (softgl.envmap.cross), as PNG bytes."""
+        from ..envmap.cross import faces_to_cross
+        from ..io import png_bytes
+
+        return png_bytes(faces_to_cross(np.stack([self.level(0, f) for f in range(6)])), flip=False)
