@@ -20,7 +20,7 @@ def read_image(path, flip: bool = True) -> np.ndarray:
     """Read an image file as ``(H, W, C)``: uint8 for 8-bit files, float32 otherwise.
 
     Raises FileNotFoundError (missing), IsADirectoryError, or ValueError naming the
-    file when OpenImageIO cannot decode it.
+    file when OpenImageIO cannot decode all of it (a truncated file included).
     """
     import OpenImageIO as oiio
 
@@ -36,8 +36,11 @@ def read_image(path, flip: bool = True) -> np.ndarray:
         spec = inp.spec()
         fmt = oiio.UINT8 if spec.format == oiio.TypeDesc(oiio.UINT8) else oiio.FLOAT
         pixels = inp.read_image(0, 0, 0, spec.nchannels, fmt)
-        if pixels is None:
-            raise ValueError(f"{path}: corrupt image ({inp.geterror().strip()})")
+        # A truncated JPEG still decodes (grey below the cut) and only sets the error.
+        error = inp.geterror().strip()
+        if pixels is None or error:
+            raise ValueError(f"{path}: corrupt or incomplete image "
+                             f"({error.splitlines()[0] if error else 'no pixels'})")
     finally:
         inp.close()
     pixels = np.asarray(pixels).reshape(spec.height, spec.width, spec.nchannels)
@@ -75,9 +78,19 @@ def check_output_path(path) -> str:
         raise IsADirectoryError(f"{path}: is a directory")
     if not os.path.isdir(folder):
         raise FileNotFoundError(f"{path}: folder {folder} does not exist")
-    if not os.access(folder, os.W_OK):
-        raise PermissionError(f"{path}: folder {folder} is not writable")
+    try:   # os.access says yes to root in /proc; creating a file is the real test
+        fd, probe = tempfile.mkstemp(prefix=".softgl-", dir=folder)
+    except OSError as exc:
+        raise PermissionError(f"{path}: cannot create files in folder {folder} ({exc.strerror})") from None
+    os.close(fd)
+    os.unlink(probe)
     return ext
+
+
+def _hide(message: str, tmp: str, path: str) -> str:
+    """OpenImageIO's first error line, naming the target instead of the temporary file."""
+    lines = message.strip().replace(tmp, path).replace(os.path.basename(tmp), os.path.basename(path)).splitlines()
+    return lines[0] if lines else "unknown error"
 
 
 def write_image(path, image, flip: bool = True) -> None:
@@ -112,14 +125,23 @@ def write_image(path, image, flip: bool = True) -> None:
         out = oiio.ImageOutput.create(tmp)
         spec = oiio.ImageSpec(pixels.shape[1], pixels.shape[0], pixels.shape[2], fmt)
         if out is None or not out.open(tmp, spec):
-            raise OSError(f"{path}: cannot write image ({oiio.geterror().strip()})")
+            raise OSError(f"{path}: cannot write image ({_hide(oiio.geterror(), tmp, path)})")
         ok = out.write_image(pixels)
         err = out.geterror()
         out.close()
         if not ok:
-            raise OSError(f"{path}: writing failed ({err.strip()})")
+            raise OSError(f"{path}: writing failed ({_hide(err, tmp, path)})")
         os.chmod(tmp, 0o666 & ~_umask())   # mkstemp makes 0600; give the file normal permissions
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
+
+
+def png_bytes(image, flip: bool = True) -> bytes:
+    """``image`` (as :func:`write_image` takes it) encoded as an 8-bit PNG, e.g. for Jupyter's ``_repr_png_``."""
+    with tempfile.TemporaryDirectory(prefix="softgl-png-") as folder:
+        path = os.path.join(folder, "image.png")
+        write_image(path, image, flip=flip)
+        with open(path, "rb") as fh:
+            return fh.read()

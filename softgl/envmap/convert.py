@@ -1,4 +1,4 @@
-"""``softgl convert IN OUT --to cube|cross|equirect|spheremap [--size N]``: files in, files out.
+"""``softgl convert IN OUT --to cube|cross|equirect|spheremap [--size N|WxH]``: files in, files out.
 
 Input kinds, told apart by shape (2D maps are read bottom row first, as softgl stores
 them; faces and crosses in file order, as GL programs upload them):
@@ -17,6 +17,9 @@ Outputs (``--to``):
 * ``cross``: one horizontal 4:3 cross (``layout="vertical"``: 3:4) in GL orientation;
 * ``equirect``: 2:1, ``--size`` is the height; ``spheremap``: square, ``--size`` the side.
 
+``--size`` is that number N, or the output's ``WxH`` (a face's for ``cube`` and ``cross``),
+which must have the output's shape: square faces and sphere maps, 2:1 equirects.
+
 ``--size`` defaults keep the angular resolution at the equator / face centre: face =
 W/4 from an equirect, H = 2 S from faces, sphere side = 2 S. 8-bit formats (PNG, JPEG)
 are written 8-bit, EXR/HDR float. Nothing is written unless everything is: all files go
@@ -29,7 +32,8 @@ import tempfile
 
 import numpy as np
 
-from ..io import read_image, write_image
+from .. import progress
+from ..io import check_output_path, read_image, write_image
 from .cross import cross_layout_of, cross_to_faces, faces_to_cross
 from .cube import FACE_SUFFIXES
 from .orientation import faces_from_gl, faces_to_gl
@@ -49,12 +53,22 @@ def face_paths(path) -> list[str]:
     return [f"{stem}_{suffix}{ext}" for suffix in FACE_SUFFIXES]
 
 
-def read_envmap(path, convention: str = "gl"):
+def read_envmap(path, convention: str = "gl", dtype=None):
     """Read an environment map file -> ``(kind, array)``: kind in equirect, cube, spheremap.
 
-    Cube maps (six files or a cross) come back as GL faces ``(6, S, S, C)``.
+    Cube maps (six files or a cross) come back as GL faces ``(6, S, S, C)``. ``dtype``
+    None keeps the file's (uint8 for 8-bit files, float32 otherwise); ``np.float32``
+    gives float32 in all cases, 8-bit values scaled to [0, 1] (unorm, GL 4.6 §2.3.5.1).
     """
-    path = os.fspath(path)
+    if dtype is not None and np.dtype(dtype) != np.float32:
+        raise ValueError(f"dtype: expected None or np.float32, got {dtype!r}")
+    kind, array = _read_envmap(os.fspath(path), convention)
+    if dtype is not None and array.dtype == np.uint8:
+        array = array.astype(np.float32) / np.float32(255.0)
+    return kind, np.asarray(array, dtype) if dtype is not None else array
+
+
+def _read_envmap(path: str, convention: str):
     if not os.path.exists(path):
         faces = face_paths(path)
         if all(os.path.exists(p) for p in faces):
@@ -131,35 +145,62 @@ def _write_all(files: list[tuple[str, np.ndarray, bool]]) -> None:
                 os.unlink(backup)
 
 
-def convert_file(input, output, to: str, size: int | None = None, up: str = "y",
-                 convention: str = "gl", layout: str = "horizontal") -> list[str]:
-    """Convert the environment map file ``input`` to ``output`` (see the module docstring).
+def _size_number(to: str, size) -> int | None:
+    """The N of ``size`` (an int N, a ``(width, height)`` pair, or None) for target ``to``."""
+    if size is None or isinstance(size, (int, np.integer)) and not isinstance(size, bool):
+        if size is not None and size < 1:
+            raise ValueError(f"--size: expected a positive integer, got {size!r}")
+        return size
+    if not (isinstance(size, tuple) and len(size) == 2 and all(isinstance(v, (int, np.integer)) for v in size)):
+        raise TypeError(f"--size: expected an int N or a (width, height) pair, got {size!r}")
+    w, h = size
+    if w < 1 or h < 1:
+        raise ValueError(f"--size: width and height must be positive, got {w}x{h}")
+    if to == "equirect":
+        if w != 2 * h:
+            raise ValueError(f"--size: an equirect is 2:1, got {w}x{h} (try {2 * h}x{h})")
+    elif w != h:
+        what = "a sphere map" if to == "spheremap" else "a cube face"
+        raise ValueError(f"--size: {what} is square, got {w}x{h}")
+    return h
 
-    Returns the paths written. Raises ValueError naming the argument or file for a bad
-    ``to``/``size``/input shape, FileNotFoundError/OSError for files.
-    """
-    if to not in TARGETS:
-        raise ValueError(f"--to: unknown value {to!r}; expected one of {', '.join(TARGETS)}")
-    if size is not None and (isinstance(size, bool) or not isinstance(size, (int, np.integer)) or size < 1):
-        raise ValueError(f"--size: expected a positive integer, got {size!r}")
-    kind, array = read_envmap(input, convention)
-    size = size or _default_size(kind, array, to)
+
+def _converted(kind, array, output, to, size, up, convention, layout) -> list[tuple[str, np.ndarray, bool]]:
+    """The ``(path, image, flip)`` files of :func:`convert_file`."""
     if to in ("cube", "cross"):
         faces = _to_cube(kind, array, size, up)
         if to == "cross":
-            files = [(os.fspath(output), faces_to_cross(faces, layout), False)]
-        else:
-            faces = faces_from_gl(faces, convention)
-            files = [(p, f, False) for p, f in zip(face_paths(output), faces)]
-    elif to == "equirect":
+            return [(os.fspath(output), faces_to_cross(faces, layout), False)]
+        return [(p, f, False) for p, f in zip(face_paths(output), faces_from_gl(faces, convention))]
+    if to == "equirect":
         out = {"cube": lambda: cube_to_equirect(array, size, up),
                "equirect": lambda: cube_to_equirect(equirect_to_cube(array, size // 2, up), size, up),
                "spheremap": lambda: spheremap_to_equirect(array, size, up)}[kind]()
-        files = [(os.fspath(output), out, True)]
     else:
         out = {"cube": lambda: cube_to_spheremap(array, size),
                "equirect": lambda: equirect_to_spheremap(array, size, up),
                "spheremap": lambda: cube_to_spheremap(spheremap_to_cube(array, size // 2), size)}[kind]()
-        files = [(os.fspath(output), out, True)]
-    _write_all(files)
+    return [(os.fspath(output), out, True)]
+
+
+def convert_file(input, output, to: str, size: int | tuple[int, int] | None = None, up: str = "y",
+                 convention: str = "gl", layout: str = "horizontal") -> list[str]:
+    """Convert the environment map file ``input`` to ``output`` (see the module docstring).
+
+    Returns the paths written. Raises ValueError naming the argument or file for a bad
+    ``to``/``size``/input shape, FileNotFoundError/OSError for files. The output paths
+    are checked before any work.
+    """
+    if to not in TARGETS:
+        raise ValueError(f"--to: unknown value {to!r}; expected one of {', '.join(TARGETS)}")
+    size = _size_number(to, size)
+    for path in face_paths(output) if to == "cube" else [os.fspath(output)]:
+        check_output_path(path)
+    with progress.task(f"convert to {to}", total=3) as task:
+        kind, array = read_envmap(input, convention)
+        task.step("read")
+        files = _converted(kind, array, output, to, size or _default_size(kind, array, to), up, convention, layout)
+        task.step("resampled")
+        _write_all(files)
+        task.step("written")
     return [p for p, _, _ in files]

@@ -46,7 +46,7 @@ def test_faces_written_match_the_library_conversion(tmp_path, equirect):
 @pytest.mark.parametrize("shape, args, match", [
     ((30, 70, 3), ["--to", "cube"], "is not an environment map"),
     ((32, 64, 3), ["--to", "sphere"], "--to: unknown value 'sphere'"),
-    ((32, 64, 3), ["--to", "cube", "--size", "0"], "--size: expected a positive integer"),
+    ((32, 64, 3), ["--to", "cube", "--size", "0"], "--size: width and height must be positive"),
 ])
 def test_bad_input_is_one_line_and_writes_nothing(tmp_path, capsys, shape, args, match):
     src = tmp_path / "in.png"
