@@ -1,28 +1,81 @@
-"""The ``softgl`` command: ``render``, ``bench``, ``convert``, ``info``.
+"""The softgl command: render, bench, convert, warmup, info, cache.
 
 Each subcommand is a thin shell over a library function; errors a user can fix
 (a missing file, an unknown option value) print one line and exit with status 2.
+Subcommands are registered in :data:`COMMANDS`, one entry each.
 """
 from __future__ import annotations
 
 import argparse
 import platform
+import re
 import sys
+
+from . import __version__
+
+RENDER_EXAMPLES = """examples:
+  softgl render earth -o earth.png --size 1024x768 --set time_of_day=18
+  softgl render envmap --object torus --effects skybox,reflect -o torus.png
+  softgl render orbit --list
+"""
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose epilog may be computed when help is shown (``epilog_fn``)."""
+
+    def __init__(self, *args, epilog_fn=None, **kwargs):
+        super().__init__(*args, formatter_class=argparse.RawDescriptionHelpFormatter, **kwargs)
+        self.epilog_fn = epilog_fn
+
+    def format_help(self):
+        if self.epilog_fn is not None:   # it imports the scenes: only when help is asked for
+            self.epilog = self.epilog_fn()
+        return super().format_help()
+
+    def error(self, message):
+        """One line, as every other softgl error (argparse would print the usage first)."""
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _width_height(text: str) -> tuple[int, int | None]:
+    """``WxH`` -> (W, H); ``N`` -> (N, None). Both must be positive."""
+    match = re.fullmatch(r"\s*(-?\d+)\s*(?:[xX]\s*(-?\d+)\s*)?", text)
+    if match is None:
+        raise argparse.ArgumentTypeError(f"expected WxH such as 1024x768, or N, got {text!r}")
+    w, h = int(match.group(1)), None if match.group(2) is None else int(match.group(2))
+    if w <= 0 or (h is not None and h <= 0):
+        raise argparse.ArgumentTypeError(f"width and height must be positive, got {text!r}")
+    return w, h
 
 
 def _size(text: str) -> tuple[int, int]:
-    try:
-        w, h = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--size: expected WxH such as 1024x768, got {text!r}")
-    if w <= 0 or h <= 0:
-        raise argparse.ArgumentTypeError(f"--size: width and height must be positive, got {text!r}")
-    return w, h
+    """``WxH``, or ``N`` for N x N."""
+    w, h = _width_height(text)
+    return w, w if h is None else h
+
+
+def _size_or_n(text: str) -> int | tuple[int, int]:
+    """``WxH`` as (W, H), ``N`` as the int N (its meaning depends on the command)."""
+    w, h = _width_height(text)
+    return w if h is None else (w, h)
+
+
+def _attach_negative_values(argv: list[str]) -> list[str]:
+    """``--size -5x10`` -> ``--size=-5x10``: argparse would read ``-5x10`` as an option."""
+    out = []
+    for item in argv:
+        if out and out[-1] == "--size" and re.match(r"-\d", item):
+            out[-1] = f"--size={item}"
+        else:
+            out.append(item)
+    return out
 
 
 def _info(args) -> None:
     import numpy
 
+    from . import data
+    from .caches import cache_folders, folder_size
     from .numba_config import threading_summary
     from .testing import llvmpipe
 
@@ -33,7 +86,6 @@ def _info(args) -> None:
         oiio = f"missing ({exc})"
     threads = threading_summary()
     ok, reason = llvmpipe.available()
-    from . import __version__
     print(f"softgl {__version__}")
     print(f"python {platform.python_version()} on {platform.machine()}")
     print(f"numpy {numpy.__version__}")
@@ -41,6 +93,24 @@ def _info(args) -> None:
           f"{threads['threads']} threads" + (", JIT disabled" if threads["jit_disabled"] else ""))
     print(f"OpenImageIO {oiio}")
     print(f"llvmpipe oracle: {'available: ' if ok else 'unavailable: '}{reason}")
+    print("data:")
+    for name, where in data.inventory().items():
+        print(f"  {name}: {where}")
+    print("caches (softgl cache clear empties them):")
+    for name, path in cache_folders().items():
+        print(f"  {name}: {path} ({folder_size(path) / 1e6:.1f} MB)")
+
+
+def _cache(args) -> None:
+    from .caches import cache_folders, clear_caches, folder_size
+
+    if args.action == "clear":
+        freed = clear_caches()
+        print(f"softgl cache: cleared {sum(freed.values()) / 1e6:.1f} MB "
+              f"({', '.join(f'{k} {v / 1e6:.1f} MB' for k, v in freed.items())})")
+    else:
+        for name, path in cache_folders().items():
+            print(f"{name}: {path} ({folder_size(path) / 1e6:.1f} MB)")
 
 
 def _render(args) -> None:
@@ -61,47 +131,109 @@ def _convert(args) -> None:
     convert_file(args.input, args.output, to=args.to, size=args.size)
 
 
+def _warmup(args) -> None:
+    from .warmup import warm_up
+
+    warm_up(args.scenes.split(",") if args.scenes else None)
+
+
+def _render_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scene", help="a built-in scene (earth, envmap, orbit; see below) or a .toml scene file")
+    p.add_argument("-o", "--output", default=None, help="output image (PNG, JPEG, EXR, ...); default SCENE.png")
+    p.add_argument("--size", type=_size, default=None, help="WxH, e.g. 1024x768; N means NxN")
+    p.add_argument("--effects", default=None, help="comma-separated effects to run (default: the scene's)")
+    p.add_argument("--object", default=None,
+                   help="envmap: the object, sphere | torus | a Wavefront OBJ file")
+    p.add_argument("--backend", choices=("numba", "numpy"), default="numba")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="set a scene option, e.g. --set time_of_day=18")
+    p.add_argument("--list", action="store_true", help="print the scene's effects and options with defaults")
+
+
+def _bench_arguments(p: argparse.ArgumentParser) -> None:
+    from .bench import SUITES
+
+    p.add_argument("suite", nargs="?", default="filters", choices=SUITES)
+    p.add_argument("-o", "--output", default="bench-report", help="report folder")
+    p.add_argument("--quick", action="store_true", help="fewer repeats, smaller sizes")
+
+
+def _convert_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("input", help="an equirect (2:1), a cube cross (4:3 or 3:4), a sphere map, or six faces")
+    p.add_argument("output")
+    p.add_argument("--to", required=True, metavar="cube|cross|equirect|spheremap",
+                   help="cube: six face files STEM_px.EXT ... STEM_nz.EXT; cross: one 4:3 image")
+    p.add_argument("--size", type=_size_or_n, default=None,
+                   help="WxH of the output (a face for cube and cross); N is the face size for cube and "
+                        "cross, the height for equirect (width 2N), the side for spheremap")
+
+
+def _warmup_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scenes", default=None, metavar="LIST",
+                   help="comma-separated, from earth, envmap, orbit, convert (default: all)")
+
+
+def _cache_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("action", nargs="?", default="list", choices=("list", "clear"),
+                   help="list the cache folders with their sizes (default), or empty them")
+
+
+def _nothing(p: argparse.ArgumentParser) -> None:
+    pass
+
+
+def _render_epilog() -> str:
+    from .scene.render import scenes_help
+
+    return scenes_help() + "\n\n" + RENDER_EXAMPLES
+
+
+#: name -> (help, add_arguments, run, epilog_fn); ``softgl --help`` lists them in this order.
+COMMANDS = {
+    "render": ("render a built-in scene or a TOML scene file", _render_arguments, _render, _render_epilog),
+    "bench": ("run benchmarks and write tables and plots", _bench_arguments, _bench, None),
+    "convert": ("convert between environment-map layouts", _convert_arguments, _convert, None),
+    "warmup": ("compile the numba kernels ahead of time (after install, in CI images)",
+               _warmup_arguments, _warmup, None),
+    "info": ("versions, threading, llvmpipe, data found, cache folders", _nothing, _info, None),
+    "cache": ("list or clear softgl's cache folders", _cache_arguments, _cache, None),
+}
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="softgl", description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest="command", required=True)
-
-    render = sub.add_parser("render", help="render a built-in scene or a TOML scene file")
-    render.add_argument("scene", help="built-in scene name (earth, envmap) or a .toml file")
-    render.add_argument("-o", "--output", default=None, help="output image (PNG, EXR, ...)")
-    render.add_argument("--size", type=_size, default=None, help="WxH, e.g. 1024x1024")
-    render.add_argument("--effects", default=None, help="comma-separated effects to run")
-    render.add_argument("--object", default=None,
-                        help="envmap/orbit: the object, sphere | torus | a Wavefront OBJ file")
-    render.add_argument("--backend", choices=("numba", "numpy"), default="numba")
-    render.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                        help="override a scene option, e.g. --set sun_longitude=30")
-    render.set_defaults(run=_render)
-
-    bench = sub.add_parser("bench", help="run benchmarks and write tables and plots")
-    bench.add_argument("suite", nargs="?", default="filters", choices=("filters", "scenes", "sampling", "raster"))
-    bench.add_argument("-o", "--output", default="bench-report", help="report folder")
-    bench.add_argument("--quick", action="store_true", help="fewer repeats, smaller sizes")
-    bench.set_defaults(run=_bench)
-
-    convert = sub.add_parser("convert", help="convert between environment-map layouts")
-    convert.add_argument("input")
-    convert.add_argument("output")
-    convert.add_argument("--to", required=True, help="cube | equirect | spheremap | cross")
-    convert.add_argument("--size", type=int, default=None, help="output face size / height")
-    convert.set_defaults(run=_convert)
-
-    info = sub.add_parser("info", help="versions, threading, and whether llvmpipe is available")
-    info.set_defaults(run=_info)
+    parser = _Parser(prog="softgl", description="A GPU-free OpenGL-style rasterizer and GLSL shader emulator.")
+    parser.add_argument("--version", action="version", version=f"softgl {__version__}")
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("-q", "--quiet", action="store_true",
+                        help="no compile notice or progress display (errors still print)")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for name, (text, add_arguments, run, epilog_fn) in COMMANDS.items():
+        p = sub.add_parser(name, help=text, description=text, parents=[common], epilog_fn=epilog_fn)
+        add_arguments(p)
+        p.set_defaults(run=run)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    try:
+        args = build_parser().parse_args(_attach_negative_values(sys.argv[1:] if argv is None else list(argv)))
+    except SystemExit as exc:           # --help, --version, or a usage error already printed
+        return exc.code
+    from . import progress
+
+    progress.set_quiet(args.quiet)
+    count, seconds = progress.compile_summary()
     try:
         args.run(args)
     except (OSError, ValueError, TypeError) as exc:
         print(f"softgl {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    finally:
+        count, seconds = (a - b for a, b in zip(progress.compile_summary(), (count, seconds)))
+        if count:
+            progress.say(f"softgl: compiled {count} numba kernels in {seconds:.1f} s; "
+                         "cached, so later runs skip this")
+        progress.set_quiet(False)
     return 0
 
 

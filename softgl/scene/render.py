@@ -11,7 +11,8 @@ A TOML scene file names a built-in scene and sets its options::
 from __future__ import annotations
 
 import dataclasses
-import sys
+import difflib
+import textwrap
 import time
 import types
 import typing
@@ -22,8 +23,11 @@ try:
 except ImportError:  # Python 3.10
     import tomli as tomllib
 
+from .. import progress
 from ..io import check_output_path, write_image
 from ..numba_config import use_backend
+
+SCENE_NAMES = ("earth", "envmap", "orbit")
 
 
 def _scenes() -> dict:
@@ -33,14 +37,53 @@ def _scenes() -> dict:
             "orbit": (orbit.OrbitScene, orbit.render)}
 
 
+def _all_effects(name: str) -> tuple[str, ...]:
+    from shaders_py import earth, envmap
+
+    return {"earth": earth.EFFECTS, "envmap": envmap.EFFECTS, "orbit": earth.EFFECTS + ("mirror",)}[name]
+
+
 _INTERNAL_FIELDS = ("stats", "notes")
+
+
+def _options(cls) -> list[dataclasses.Field]:
+    return [f for f in dataclasses.fields(cls) if f.name not in _INTERNAL_FIELDS]
+
+
+def describe_scene(name: str) -> str:
+    """The effects and options (with defaults) of built-in scene ``name``, as ``render --list`` prints them."""
+    cls = _scenes()[name][0]
+    default = cls()
+    lines = [f"{name}: effects {', '.join(_all_effects(name))}",
+             f"  default effects: {', '.join(default.effects)}",
+             *(f"  note: {note}" for note in getattr(default, "notes", ())), "  options (--set KEY=VALUE):"]
+    for f in _options(cls):
+        value = getattr(default, f.name)
+        if f.name == "effects":
+            value = "every effect whose data is installed" if f.default is None else ",".join(value)
+        elif isinstance(value, tuple):
+            value = ",".join(str(v) for v in value)
+        lines.append(f"    {f.name} = {value}")
+    return "\n".join(lines)
+
+
+def scenes_help() -> str:
+    """The scenes with their effects and option names, for ``softgl render --help``."""
+    lines = ["scenes (softgl render SCENE --list shows an option's default):"]
+    for name in SCENE_NAMES:
+        lines += [f"  {name}: effects {', '.join(_all_effects(name))}",
+                  textwrap.fill(f"options: {', '.join(f.name for f in _options(_scenes()[name][0]))}", 88,
+                                initial_indent="    ", subsequent_indent="      ")]
+    return "\n".join(lines)
 
 
 def _coerce(cls, key: str, value):
     """Convert ``value`` (from TOML or a ``--set`` string) to the type of field ``key``."""
-    fields = {f.name for f in dataclasses.fields(cls) if f.name not in _INTERNAL_FIELDS}
+    fields = {f.name for f in _options(cls)}
     if key not in fields:
-        raise ValueError(f"unknown scene option {key!r}; options are {', '.join(sorted(fields))}")
+        close = difflib.get_close_matches(key, fields, n=1)
+        hint = f"did you mean {close[0]!r}? " if close else ""
+        raise ValueError(f"unknown scene option {key!r}; {hint}options are {', '.join(sorted(fields))}")
     kind = typing.get_type_hints(cls)[key]
     if typing.get_origin(kind) in (typing.Union, types.UnionType):   # "X | None"
         if value in ("", "none", None):
@@ -82,14 +125,23 @@ def build_scene(name_or_file: str, options: dict):
     if name not in scenes:
         raise ValueError(f"unknown scene {name!r}; built-in scenes are {', '.join(scenes)}")
     cls, render = scenes[name]
-    settings.update(options)
-    scene = cls(**{k: _coerce(cls, k, v) for k, v in settings.items()})
+    try:
+        values = {k: _coerce(cls, k, v) for k, v in settings.items()}
+    except ValueError as exc:
+        raise ValueError(f"{name_or_file}: {exc}") from None
+    values.update({k: _coerce(cls, k, v) for k, v in options.items()})
+    scene = cls(**values)
     scene.validate()
     return scene, render
 
 
 def render_command(args) -> None:
     """Entry point of ``softgl render`` (see softgl.cli)."""
+    if args.list:
+        if args.scene not in SCENE_NAMES:
+            raise ValueError(f"--list: unknown scene {args.scene!r}; built-in scenes are {', '.join(SCENE_NAMES)}")
+        print(describe_scene(args.scene))
+        return
     options = {}
     for item in args.set:
         key, sep, value = item.partition("=")
@@ -106,11 +158,11 @@ def render_command(args) -> None:
     output = args.output or f"{Path(args.scene).stem}.png"
     check_output_path(output)
     started = time.perf_counter()
-    print(f"softgl render: {type(scene).__name__} {scene.width}x{scene.height}, effects "
-          f"{','.join(scene.effects)} ({args.backend} backend)", file=sys.stderr)
+    progress.say(f"softgl render: {type(scene).__name__} {scene.width}x{scene.height}, effects "
+                 f"{','.join(scene.effects)} ({args.backend} backend)")
     for note in getattr(scene, "notes", ()):
-        print(f"softgl render: note: {note}", file=sys.stderr)
-    with use_backend(args.backend):
+        progress.say(f"softgl render: note: {note}")
+    with use_backend(args.backend), progress.working_on(f"render {args.scene}"):
         color = render(scene)
     write_image(output, color)
-    print(f"softgl render: wrote {output} in {time.perf_counter() - started:.1f} s", file=sys.stderr)
+    progress.say(f"softgl render: wrote {output} in {time.perf_counter() - started:.1f} s")
