@@ -1,7 +1,8 @@
 """softgl: a GPU-free OpenGL-style rasterizer and GLSL shader emulator.
 
 ``import softgl as sg`` gives the whole public API (see API.md): the GLSL builtins,
-the GL enums, textures and samplers, and the rasterizer.
+the GL enums, textures and samplers, and the rasterizer; ``sg.io`` (image files) and
+``sg.envmap`` (environment maps) come with it.
 """
 from .enums import (CLAMP_TO_BORDER, CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR,
                     LINEAR_MIPMAP_NEAREST, MIRROR_CLAMP_TO_EDGE, MIRRORED_REPEAT, NEAREST,
@@ -10,5 +11,7 @@ from .glsl import *  # noqa: F401,F403  the builtins are the top-level API
 from .numba_config import current_backend, use_backend
 from .raster import *  # noqa: F401,F403
 from .texture import *  # noqa: F401,F403
+
+from . import envmap, io  # noqa: E402  sg.io and sg.envmap without a separate import
 
 __version__ = "0.1.0"

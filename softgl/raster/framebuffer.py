@@ -46,5 +46,17 @@ class Framebuffer:
         self.color[1:] = self.color[0]
         self.depth.fill(depth)
 
+    def save(self, path) -> None:
+        """Write the colour buffer to an image file (PNG, JPEG, EXR, ...; see :func:`softgl.io.write_image`)."""
+        from ..io import write_image
+
+        write_image(path, self.color)
+
+    def _repr_png_(self) -> bytes:
+        """The colour buffer as PNG bytes, so Jupyter shows a framebuffer as its image."""
+        from ..io import png_bytes
+
+        return png_bytes(self.color)
+
     def __repr__(self) -> str:
         return f"Framebuffer({self.width}, {self.height})"

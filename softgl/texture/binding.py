@@ -31,10 +31,13 @@ class _BoundSampler:
         wb, hb = texture.sizes[base]
         needed = min(base + full_chain_length(int(wb), int(hb)) - 1, sampler.max_level)
         if sampler.uses_mipmaps and needed > texture.n_levels - 1:
+            default = (" (GL's default min_filter, used when no Sampler is given or it sets none)"
+                       if sampler.min_filter == Sampler().min_filter else "")
             raise ValueError(
-                f"min_filter {NAMES[sampler.min_filter]!r} needs mip levels {base}..{needed} but the "
+                f"min_filter {NAMES[sampler.min_filter]!r}{default} needs mip levels {base}..{needed} but the "
                 f"texture has levels 0..{texture.n_levels - 1} (missing {texture.n_levels}..{needed}): "
-                f"build it with mipmaps=True, give the levels, or use a non-mipmap min_filter")
+                f"build it with mipmaps=True, give the levels, or pass "
+                f"sg.Sampler(min_filter=sg.LINEAR) for a texture without mipmaps")
         self.texture, self.sampler = texture, sampler
         self.last_level = min(texture.n_levels - 1, sampler.max_level)
         self.state = pack(texture, sampler, self.last_level)
