@@ -293,7 +293,7 @@ def run_filters(out_dir, quick: bool = False, size: int | None = None, scenes=No
             "numba_warmup_s": warm, "absent_knobs": ABSENT_KNOBS, "skipped": skipped,
             "noise_floor": {k: t.noise_floor for k, (_, t) in truths.items()},
             "seconds": time.perf_counter() - started}
-    paths = report.write_filters_report(out_dir, results, truths, meta)
+    paths = report.write_filters_report(out_dir, results, truths, meta, log)
     log(f"wrote {', '.join(str(p) for p in paths)} in {time.perf_counter() - started:.0f} s")
     return {"results": results, "meta": meta, "paths": paths}
 

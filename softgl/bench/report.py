@@ -1,7 +1,8 @@
 """Reports of the benchmark suites: markdown, CSV, JSON, and PNG pictures.
 
 Pictures use matplotlib (softgl's optional ``plot`` extra, Agg backend), imported lazily:
-without it the tables are still written and the report says the pictures are missing.
+without it the tables and the image strips (untitled, through OpenImageIO) are still
+written, and the terminal and the report say what is missing.
 """
 from __future__ import annotations
 
@@ -31,7 +32,7 @@ def _pyplot():
         import matplotlib.pyplot as plt
         return plt, None
     except ImportError as exc:
-        return None, f"matplotlib is missing ({exc}): pip install 'softgl[plot]' for the PNG plot and strips"
+        return None, f"matplotlib is missing ({exc}): pip install 'softgl[plot]' for the plot and titled strips"
 
 
 def _write_atomic(path: Path, text: str) -> None:
@@ -126,28 +127,39 @@ def _display(img, scene):
     return c[::-1]    # row 0 is the bottom in softgl; pictures put the top first
 
 
-def plot_strip(path: Path, scene, truth, results, plt, gain: float = 4.0) -> None:
+def strip_panels(scene, truth, results, gain: float = 4.0):
+    """The columns of a scene's image strip and where the crop lies.
+
+    Returns ``(columns, (x0, y0, size))``: each column is (title, caption, picture, error),
+    pictures RGB in [0, 1] top row first, errors grey in [0, 1] (max-channel |error| x gain;
+    for the ground truth, the measured-pixel mask).
+    """
     rs = [r for r in results if r.scene == scene.name and not r.notes]
     h, w = truth.image.shape[:2]
     size = max(16, min(96, w // 2, h // 2))
     cx, cy = int(scene.crop[0] * w), int(scene.crop[1] * h)
     x0, y0 = min(max(0, cx - size // 2), w - size), min(max(0, cy - size // 2), h - size)
     crop = (slice(y0, y0 + size), slice(x0, x0 + size))
-    cols = len(rs) + 1
-    fig, axes = plt.subplots(2, cols, figsize=(1.3 * cols, 3.4))
     ch = scene.channels
-    axes[0, 0].imshow(_display(truth.image[crop], scene), interpolation="nearest")
-    axes[0, 0].set_title("ground truth", fontsize=7)
-    axes[1, 0].imshow(truth.mask[crop][::-1], cmap="gray", vmin=0, vmax=1, interpolation="nearest")
-    axes[1, 0].set_xlabel("measured pixels", fontsize=7)
-    for k, r in enumerate(rs, start=1):
+    columns = [("ground truth", "measured pixels", _display(truth.image[crop], scene),
+                truth.mask[crop][::-1].astype(np.float64))]
+    for r in rs:
         img = r.images["image"]
-        axes[0, k].imshow(_display(img[crop], scene), interpolation="nearest")
-        axes[0, k].set_title(f"{SHORT.get(r.config, r.config)}\n{r.psnr:.1f} dB", fontsize=7)
         err = np.abs(img[..., :ch].astype(np.float64) - truth.image[..., :ch]).max(-1)[crop]
-        axes[1, k].imshow(np.clip(err * gain, 0, 1)[::-1], cmap="magma", vmin=0, vmax=1,
-                          interpolation="nearest")
-        axes[1, k].set_xlabel(f"rmse {r.rmse:.3f}", fontsize=7)
+        columns.append((f"{SHORT.get(r.config, r.config)}\n{r.psnr:.1f} dB", f"rmse {r.rmse:.3f}",
+                        _display(img[crop], scene), np.clip(err * gain, 0, 1)[::-1]))
+    return columns, (x0, y0, size)
+
+
+def plot_strip(path: Path, scene, truth, results, plt, gain: float = 4.0) -> None:
+    columns, (x0, y0, size) = strip_panels(scene, truth, results, gain)
+    h, w = truth.image.shape[:2]
+    fig, axes = plt.subplots(2, len(columns), figsize=(1.3 * len(columns), 3.4))
+    for k, (title, caption, picture, error) in enumerate(columns):
+        axes[0, k].imshow(picture, interpolation="nearest")
+        axes[0, k].set_title(title, fontsize=7)
+        axes[1, k].imshow(error, cmap="gray" if k == 0 else "magma", vmin=0, vmax=1, interpolation="nearest")
+        axes[1, k].set_xlabel(caption, fontsize=7)
     for ax in axes.flat:
         ax.set_xticks([])
         ax.set_yticks([])
@@ -158,7 +170,18 @@ def plot_strip(path: Path, scene, truth, results, plt, gain: float = 4.0) -> Non
     plt.close(fig)
 
 
-def write_filters_report(out_dir, results, truths, meta) -> list[Path]:
+def write_strip_image(path: Path, scene, truth, results, gain: float = 4.0) -> None:
+    """The strip without matplotlib: the same columns as one image, no titles (the order is the table's)."""
+    from ..io import write_image
+
+    columns, _ = strip_panels(scene, truth, results, gain)
+    gap = np.ones((columns[0][2].shape[0], 2, 3))
+    top = np.concatenate([c for col in columns for c in (col[2], gap)][:-1], 1)
+    bottom = np.concatenate([c for col in columns for c in (np.repeat(col[3][..., None], 3, -1), gap)][:-1], 1)
+    write_image(path, np.concatenate([top, np.ones((2, top.shape[1], 3)), bottom], 0), flip=False)
+
+
+def write_filters_report(out_dir, results, truths, meta, log=print) -> list[Path]:
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
@@ -179,9 +202,15 @@ def write_filters_report(out_dir, results, truths, meta) -> list[Path]:
     if plt is not None:
         plot_pareto(out_dir / "filters_pareto.png", results, plt)
         pictures.append("filters_pareto.png")
-        for name, (scene, truth) in truths.items():
+    else:
+        log(f"softgl bench: {missing}; the Pareto plot is left out, the image strips are written "
+            "without titles")
+    for name, (scene, truth) in truths.items():
+        if plt is not None:
             plot_strip(out_dir / f"strip_{name}.png", scene, truth, results, plt)
-            pictures.append(f"strip_{name}.png")
+        else:
+            write_strip_image(out_dir / f"strip_{name}.png", scene, truth, results)
+        pictures.append(f"strip_{name}.png")
     paths += [out_dir / p for p in pictures]
     md = ["# softgl bench filters", "",
           f"Frames {meta['size']}x{meta['size']}; ground truth: {meta['spp']}x{meta['spp']} antithetic jittered "

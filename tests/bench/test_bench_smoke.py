@@ -28,6 +28,21 @@ def test_filters_quick_writes_every_mode(tmp_path):
     assert len(key) == 3                      # frame, shifted frame, second seed (noise floor)
 
 
+def test_without_matplotlib_the_terminal_says_so_and_strips_are_written(tmp_path, monkeypatch):
+    from softgl.bench import report
+
+    monkeypatch.setattr(report, "_pyplot", lambda: (None, "matplotlib is missing (test)"))
+    out, lines = tmp_path / "report", []
+    filters.run_filters(out, quick=True, size=16, repeats=1, spp=2, numpy_size=16, scenes=("checker_plane",),
+                        cache_dir=tmp_path / "cache", log=lines.append)
+    assert any("matplotlib is missing" in line for line in lines)
+    strip = out / "strip_checker_plane.png"
+    assert strip.is_file() and not (out / "filters_pareto.png").exists()
+    from softgl.io import read_image
+    image = read_image(strip)
+    assert image.shape[0] == 2 * 16 + 2 and image.std() > 0       # pictures over errors, 16 px crops
+
+
 def _affine(px, py):
     """Window -> texture coordinates well inside a 64x32 texture (no wrap, no edge)."""
     s = 0.25 + 0.5 * px / 40.0
