@@ -105,6 +105,17 @@ def _current_subject() -> str | None:
     return _subject.get() or (t.description if t is not None else None)
 
 
+def _kernel_kind(dispatcher) -> str:
+    """What a numba dispatcher compiles, in a user's words."""
+    func = getattr(dispatcher, "py_func", None)
+    module, name = getattr(func, "__module__", "") or "", getattr(func, "__name__", "a kernel")
+    if module.startswith("softgl_kernels.fs"):
+        return "a new fragment shader"
+    if module.startswith("softgl_kernels."):
+        return "a new sampler state"
+    return f"{module}.{name}" if module else name
+
+
 class _CompileNotice(event.Listener):
     """Counts numba compilations (cache misses) and announces the first of the process."""
 
@@ -124,8 +135,7 @@ class _CompileNotice(event.Listener):
             self.told = True
         from .caches import cache_root
 
-        name = getattr(ev.data.get("dispatcher"), "__name__", None) if ev.data else None
-        what = _current_subject() or (f"kernel {name}" if name else "a kernel")
+        what = _current_subject() or _kernel_kind(ev.data.get("dispatcher") if ev.data else None)
         say(f"softgl: compiling numba kernels for {what}: first run on this machine only, "
             f"about 10-60 s; cached in {cache_root()} and softgl's __pycache__ "
             "(`softgl warmup` compiles ahead of time)")

@@ -63,3 +63,15 @@ def test_the_first_compilation_is_announced_once_and_counted(capsys, monkeypatch
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 1 and err[0].startswith("softgl: compiling numba kernels for the test scene")
     assert progress.compile_summary()[0] - before == 2     # the outer compilations; add_one is nested
+
+
+def test_without_a_subject_the_notice_names_the_kernel(capsys, monkeypatch):
+    monkeypatch.setattr(progress._NOTICE, "told", False)
+
+    @numba.njit(cache=False)
+    def add_three(x):
+        return x + 3
+
+    assert add_three(1) == 4
+    (line,) = capsys.readouterr().err.splitlines()
+    assert "compiling numba kernels for " in line and line.split(" for ")[1].split(":")[0].endswith(".add_three")
