@@ -8,7 +8,7 @@ import softgl as sg
 from softgl.io import write_image
 
 # A checkerboard texture with mipmaps, sampled trilinearly.
-checker = (np.indices((64, 64)).sum(0) // 8 % 2).astype(np.float32)[..., None]
+checker = ((np.indices((64, 64)) // 8).sum(0) % 2).astype(np.float32)[..., None]   # 8x8-texel squares
 sampler = sg.sampler2D(sg.Texture2D(checker, mipmaps=True),
                        sg.Sampler(min_filter=sg.LINEAR_MIPMAP_LINEAR, max_anisotropy=8))
 
