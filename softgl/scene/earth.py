@@ -150,11 +150,11 @@ def load_samplers(scene: EarthScene) -> dict:
     return samplers
 
 
-def camera(scene: EarthScene) -> tuple[np.ndarray, np.ndarray]:
-    """The scene's viewer: eye position (3,) and ``clip_from_world`` (4, 4)."""
+def camera(scene: EarthScene, target=(0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
+    """The scene's viewer, looking at ``target``: eye position (3,) and ``clip_from_world`` (4, 4)."""
     eye = scene.eye()
-    clip_from_world = (transforms.clip_from_view(scene.fov, scene.width / scene.height, 0.1, 10.0)
-                       @ transforms.view_from_world(eye, (0.0, 0.0, 0.0)))
+    clip_from_world = (transforms.clip_from_view(scene.fov, scene.width / scene.height, 0.1, 12.0)
+                       @ transforms.view_from_world(eye, target))
     return eye, clip_from_world
 
 

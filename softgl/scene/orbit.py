@@ -4,6 +4,14 @@ Each frame first renders the Earth six times from the ball's centre with six
 90-degree cameras (softgl.envmap.cameras), one per cube face, into a TextureCube; then
 the main view draws the Earth and the ball, whose fragment shader reflects that cube.
 The Earth's textures are loaded once and shared by all seven views.
+
+A mirror ball shows every direction around it: the one back to the viewer at its
+centre, one at angle a from that at sin(a/2) of its radius, so what lies behind the
+viewer fills the middle and the rest is squeezed towards the rim. By default the ball
+hangs beside the Earth and a little behind it, low and close (its surface 0.1 radii
+above the atmosphere), where the Earth covers a wide band of directions: about a sixth
+of the ball shows the Earth, against a twentieth from a ball farther out in front. The main view
+looks midway between the Earth and the ball, so both are in frame at 4:3 and 1:1.
 """
 from __future__ import annotations
 
@@ -34,10 +42,10 @@ class OrbitScene:
     time_of_day: float = 15.5
     camera_longitude: float = 15.0
     camera_latitude: float = 20.0
-    camera_distance: float = 4.2
-    ball_radius: float = 0.42
-    orbit_radius: float = 2.0
-    orbit_angle: float = -45.0
+    camera_distance: float = 6.0
+    ball_radius: float = 0.35
+    orbit_radius: float = 1.4
+    orbit_angle: float = -110.0
     cube_size: int = 256
     night_lights: str | None = None
     stats: dict = field(default_factory=dict, repr=False)
@@ -84,7 +92,7 @@ def _render(scene: OrbitScene, main: earth.EarthScene, samplers: dict, task) -> 
         task.step("cube face")
         return color
 
-    frame = earth.build_frame(main, samplers)
+    frame = earth.build_frame(main, samplers, earth.camera(main, target=0.5 * scene.ball_position()))
     if "mirror" in scene.effects:
         faces = render_cube_map(render_face, scene.cube_size, position=centre, near=0.05, far=20.0)
         cube = sg.samplerCube(sg.TextureCube(faces[..., :3], mipmaps=True), MIRROR_SAMPLER)
