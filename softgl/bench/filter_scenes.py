@@ -186,7 +186,7 @@ def _blue_marble(width: int):
 def _cube_faces(size: int):
     from ..scene.environments import procedural_cube
 
-    faces = np.clip(procedural_cube(size), 0.0, 1.0)
+    faces = np.clip(procedural_cube(size, samples=1), 0.0, 1.0)   # the texture the reported figures used
 
     def source(storage):
         if storage == "uint8":

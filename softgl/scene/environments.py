@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..caches import cached_arrays
 from ..envmap import cross, cube, resample
 from ..io import read_image
 
@@ -47,9 +48,26 @@ def procedural_sky(direction: np.ndarray) -> np.ndarray:
     return np.where(pillar[..., None], colors, out).astype(np.float32)
 
 
-def procedural_cube(size: int = 256) -> np.ndarray:
-    """The procedural sky as GL cube faces ``(6, size, size, 3)`` float32."""
-    return procedural_sky(cube.cube_texel_directions(size))
+def procedural_cube(size: int = 256, samples: int = 4) -> np.ndarray:
+    """The procedural sky as GL cube faces ``(6, size, size, 3)`` float32, each texel the mean
+    of ``samples x samples`` stratified samples over its square.
+
+    With one sample per texel (its centre) the sky's sharp edges are stair-steps one texel
+    tall, which bilinear magnification shows as they are: a checker edge near the horizon
+    becomes long runs, and the nearly level top of a pillar a kink where it steps down one
+    texel row. The mean over the texel's area keeps where an edge crosses the texel (the
+    fraction it covers), so a magnified edge is a ramp at its true position.
+    """
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
+        raise ValueError(f"samples: expected a positive int, got {samples!r}")
+    st = cube.texel_st(size)
+    faces = np.arange(6)[:, None, None]
+    total = np.zeros((6, size, size, 3), np.float64)
+    for j in range(samples):
+        for i in range(samples):
+            offset = (np.float32([i, j]) + np.float32(0.5)) / np.float32(samples) - np.float32(0.5)
+            total += procedural_sky(cube.cube_direction(faces, st[None] + offset / np.float32(size)))
+    return (total / samples ** 2).astype(np.float32)
 
 
 def load_cube(source: str, size: int = 512) -> np.ndarray:
@@ -59,7 +77,8 @@ def load_cube(source: str, size: int = 512) -> np.ndarray:
     (2:1) is converted with prefiltering.
     """
     if source == "procedural":
-        return procedural_cube(size)
+        return cached_arrays("procedural-sky", lambda: {"faces": procedural_cube(size)},
+                             code=(cube,), size=size)["faces"]
     paths = [p.strip() for p in source.split(",")]
     if len(paths) == 6:
         faces = [read_image(p, flip=False) for p in paths]
