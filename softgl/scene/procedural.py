@@ -68,9 +68,12 @@ def relief_from_hypsometric(rgb: np.ndarray, water: np.ndarray) -> np.ndarray:
     """Estimate land elevation in [0, 1] from a hypsometric-tinted map (ETOPO1's colour ramp).
 
     ETOPO1 as shipped is colour, not heights: land runs green (low) -> yellow -> tan ->
-    brown (high) -> grey/white (summits, ice). Elevation is estimated from hue and
-    saturation along that ramp; water is flat (0). Good enough for bump mapping,
-    which needs slopes where mountains are, not metres.
+    brown (high) -> grey/white (summits, ice); the sea is blue, paling to cyan in the
+    shallows. Elevation is estimated from hue and saturation along that ramp; water is
+    flat (0), by the mask and by the sea's own blues, because the mask's coastline and
+    the map's differ by a few texels and a pale shallow-sea texel on the land side would
+    otherwise read as a grey summit: a ridge along every coast. Good enough for bump
+    mapping, which needs slopes where mountains are, not metres.
     """
     c = rgb.astype(np.float32) / 255.0
     mx, mn = c.max(-1), c.min(-1)
@@ -82,20 +85,22 @@ def relief_from_hypsometric(rgb: np.ndarray, water: np.ndarray) -> np.ndarray:
     hue = np.nan_to_num(hue)
     ramp = np.clip((130.0 - hue) / 110.0, 0.0, 1.0)          # green 130 deg -> brown 20 deg
     summit = np.clip((0.35 - saturation) / 0.35, 0.0, 1.0)     # greys above the browns
-    height = np.maximum(ramp * 0.8, summit) * (1.0 - water)
-    # The colour ramp is quantized and JPEG-blocky: smooth it (a 5x5 box, twice, about a
-    # Gaussian of 2 texels) so that slopes come from terrain, not from compression.
-    for _ in range(2):
-        height = _box5(_box5(height, 0), 1)
+    sea_tint = (hue > 150.0) & (hue < 270.0) & (saturation > 0.1)
+    height = np.maximum(ramp * 0.8, summit) * (1.0 - water) * ~sea_tint
+    # The ramp is read from hue, which JPEG stores at half resolution in 8x8 blocks: 16x16
+    # texel cells, which grazing light near the terminator shows as squares. Three 9-texel
+    # box passes (about a Gaussian of 4.5 texels) smooth them into the terrain.
+    for _ in range(3):
+        height = _box(_box(height, 0, 9), 1, 9)
     return height[..., None].astype(np.float32)
 
 
-def _box5(a: np.ndarray, axis: int) -> np.ndarray:
-    """A 5-tap box filter along ``axis`` (edge texels repeated), by cumulative sums."""
+def _box(a: np.ndarray, axis: int, width: int) -> np.ndarray:
+    """A ``width``-tap box filter (odd width) along ``axis``, edge texels repeated, by cumulative sums."""
     pad = [(0, 0)] * a.ndim
-    pad[axis] = (3, 2)
+    pad[axis] = (width // 2 + 1, width // 2)
     c = np.cumsum(np.pad(a, pad, mode="edge"), axis=axis, dtype=np.float64)
     n = a.shape[axis]
-    hi = np.take(c, np.arange(5, n + 5), axis=axis)
+    hi = np.take(c, np.arange(width, n + width), axis=axis)
     lo = np.take(c, np.arange(0, n), axis=axis)
-    return ((hi - lo) / 5.0).astype(np.float32)
+    return ((hi - lo) / width).astype(np.float32)
