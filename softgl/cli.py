@@ -137,6 +137,19 @@ def _warmup(args) -> None:
     warm_up(args.scenes.split(",") if args.scenes else None)
 
 
+def _shader_test(args) -> int:
+    from .testing.shader_test import run_command
+
+    return run_command(args.paths, json_path=args.json, compile_shaders=args.compile)
+
+
+def _shader_test_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("paths", nargs="+", metavar="FILE|DIR", help=".shader_test files or folders of them")
+    p.add_argument("--json", metavar="OUT", help="also write each file's result to this JSON file")
+    p.add_argument("--compile", action="store_true",
+                   help="run fragment shaders through the fused-kernel compiler (default: eager)")
+
+
 def _render_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("scene", help="a built-in scene (earth, envmap, orbit; see below) or a .toml scene file")
     p.add_argument("-o", "--output", default=None, help="output image (PNG, JPEG, EXR, ...); default SCENE.png")
@@ -195,6 +208,8 @@ COMMANDS = {
     "convert": ("convert between environment-map layouts", _convert_arguments, _convert, None),
     "warmup": ("compile the numba kernels ahead of time (after install, in CI images)",
                _warmup_arguments, _warmup, None),
+    "shader-test": ("run piglit .shader_test files: one line each, then 'N passed, N failed, N skipped'",
+                    _shader_test_arguments, _shader_test, None),
     "info": ("versions, threading, llvmpipe, data found, cache folders", _nothing, _info, None),
     "cache": ("list or clear softgl's cache folders", _cache_arguments, _cache, None),
 }
@@ -224,7 +239,7 @@ def main(argv: list[str] | None = None) -> int:
     progress.set_quiet(args.quiet)
     count, seconds = progress.compile_summary()
     try:
-        args.run(args)
+        status = args.run(args) or 0
     except (OSError, ValueError, TypeError) as exc:
         print(f"softgl {args.command}: error: {exc}", file=sys.stderr)
         return 2
@@ -234,7 +249,7 @@ def main(argv: list[str] | None = None) -> int:
             progress.say(f"softgl: compiled {count} numba kernels in {seconds:.1f} s; "
                          "cached, so later runs skip this")
         progress.set_quiet(False)
-    return 0
+    return status
 
 
 if __name__ == "__main__":

@@ -4,7 +4,7 @@ Comments and line continuations are removed first, keeping every line's number, 
 tokens that come out carry the positions of the source a programmer wrote. Supported:
 ``#version`` (and its profile), ``#extension``, ``#define`` (object- and function-like),
 ``#undef``, ``#if/#ifdef/#ifndef/#elif/#else/#endif`` with ``defined``, ``#error``,
-``#pragma`` and ``#line`` (accepted and ignored), and the predefined ``__LINE__``,
+``#line`` (renumbering the lines after it), ``#pragma`` (ignored), and the predefined ``__LINE__``,
 ``__FILE__``, ``__VERSION__``, ``GL_core_profile`` / ``GL_compatibility_profile``.
 """
 from __future__ import annotations
@@ -147,8 +147,9 @@ class _Preprocessor:
     # ----- directives -----
     def run(self) -> Preprocessed:
         # stack entries: (this branch active, some branch taken, parent active)
-        stack, seen_code = [], False
-        for number, text in enumerate(self.lines, 1):
+        stack, seen_code, offset = [], False, 0
+        for physical, text in enumerate(self.lines, 1):
+            number = physical + offset
             active = all(s[0] for s in stack)
             stripped = text.lstrip()
             if not stripped.startswith("#"):
@@ -215,7 +216,11 @@ class _Preprocessor:
                 self.result.extensions[ext] = behaviour
             elif name == "error":
                 self.error("#error " + " ".join(t.text for t in rest), number, col)
-            elif name in ("pragma", "line"):
+            elif name == "line":                 # the next line is line N (§3.4)
+                if not rest or rest[0].kind != "int":
+                    self.error("#line needs a line number", number, col)
+                offset = rest[0].value - physical - 1
+            elif name == "pragma":
                 pass
             else:
                 self.error(f"unknown directive '#{name}'", number, col)

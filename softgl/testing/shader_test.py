@@ -101,7 +101,7 @@ def _glsl_version(require) -> int:
 def _with_version(source: str, version: int) -> str:
     if re.search(r"^\s*#\s*version", source, re.M):
         return source
-    return f"#version {version}\n" + source
+    return f"#version {version}\n#line 1\n" + source      # errors keep the file's line numbers
 
 
 def _floats(text: str) -> list[float]:
@@ -399,3 +399,23 @@ def collect(paths) -> list[Path]:
         else:
             raise FileNotFoundError(f"no such file or folder: {p}")
     return files
+
+
+def run_command(paths, json_path=None, compile_shaders=False) -> int:
+    """``softgl shader-test``: one line per file, a closing count line; 1 if any failed."""
+    import json
+    import os
+
+    results = []
+    for f in collect(paths):
+        r = run_file(f, compile_shaders)
+        results.append(r)
+        print(f"{r.status}: {f}" + (f": {r.reason}" if r.reason else ""), flush=True)
+    counts = {k: sum(r.status == k for r in results) for k in ("pass", "fail", "skip")}
+    print(f"{counts['pass']} passed, {counts['fail']} failed, {counts['skip']} skipped")
+    if json_path:
+        tmp = f"{json_path}.partial"
+        with open(tmp, "w") as fh:
+            json.dump([vars(r) for r in results], fh, indent=1)
+        os.replace(tmp, json_path)
+    return 1 if counts["fail"] else 0
