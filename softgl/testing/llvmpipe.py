@@ -84,7 +84,10 @@ _BORDER_COLOR = 0x1004
 
 
 @functools.lru_cache(maxsize=1)
-def _gl_functions():
+def gl_functions() -> dict:
+    """GL entry points moderngl does not wrap, called through ctypes on the current context:
+    glTexParameter{i,f,fv} ("i", "f", "fv"; "float4" is the ctypes float[4]),
+    glGetTexImage ("get") and glTexSubImage2D ("sub")."""
     import ctypes
     import ctypes.util
 
@@ -94,14 +97,16 @@ def _gl_functions():
 
     def fn(name, *args):
         return ctypes.CFUNCTYPE(None, *args)(egl.eglGetProcAddress(name))
-    u, i, f = ctypes.c_uint, ctypes.c_int, ctypes.c_float
+    u, i, f, p = ctypes.c_uint, ctypes.c_int, ctypes.c_float, ctypes.c_void_p
     return {"i": fn(b"glTexParameteri", u, u, i), "f": fn(b"glTexParameterf", u, u, f),
-            "fv": fn(b"glTexParameterfv", u, u, ctypes.POINTER(f)), "float4": f * 4}
+            "fv": fn(b"glTexParameterfv", u, u, ctypes.POINTER(f)), "float4": f * 4,
+            "get": fn(b"glGetTexImage", u, i, u, u, p),
+            "sub": fn(b"glTexSubImage2D", u, i, i, i, i, i, u, u, p)}
 
 
 def apply_sampler_state(target: int, sampler) -> None:
     """Set every field of a softgl ``Sampler`` on the texture bound to ``target`` (GL_TEXTURE_2D or _CUBE_MAP)."""
-    gl = _gl_functions()
+    gl = gl_functions()
     for name, pname in _INT_PARAMS.items():
         gl["i"](target, pname, int(getattr(sampler, name)))
     for name, pname in _FLOAT_PARAMS.items():

@@ -10,7 +10,11 @@ import functools
 
 import numpy as np
 
-from .llvmpipe import GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_SEAMLESS, apply_sampler_state
+from .llvmpipe import (GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_SEAMLESS, gl_functions,
+                       apply_sampler_state)
+
+GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515
+_GL_RGBA, _GL_FLOAT, _GL_UNSIGNED_BYTE = 0x1908, 0x1406, 0x1401
 
 _VS = """#version 330
 uniform {kind} tex;
@@ -55,31 +59,70 @@ def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call):
     return result
 
 
+#: moderngl dtype of each texel dtype: uint8 is RGBA8 (unorm), float16 RGBA16F, else RGBA32F.
+_DTYPES = {np.dtype(np.uint8): "f1", np.dtype(np.float16): "f2"}
+
+
+def _texels(a):
+    """``a`` as the contiguous texels of its GL format (uint8, float16 or float32) and that format."""
+    a = np.asarray(a)
+    dtype = _DTYPES.get(a.dtype, "f4")
+    return np.ascontiguousarray(a if dtype != "f4" else a.astype(np.float32)), dtype
+
+
 def texture_2d(ctx, levels):
-    """A GL RGBA32F 2D texture holding the given mip levels [(H, W, 4) float32, ...]."""
+    """A GL 2D texture holding the given mip levels [(H, W, 4), ...]: RGBA8 for uint8 levels,
+    RGBA16F for float16, else RGBA32F."""
     h, w = levels[0].shape[:2]
-    tex = ctx.texture((w, h), 4, dtype="f4")
+    dtype = _texels(levels[0])[1]
+    tex = ctx.texture((w, h), 4, dtype=dtype)
     if len(levels) > 1:
         tex.build_mipmaps(0, len(levels) - 1)   # allocates the chain; the levels overwrite it
     for i, lv in enumerate(levels):
-        tex.write(np.ascontiguousarray(lv, np.float32).tobytes(), level=i)
+        tex.write(_texels(lv)[0].tobytes(), level=i)
     return tex
 
 
-def texture_cube(ctx, faces, n_levels=1):
-    """A GL RGBA32F cube map of ``faces`` (6, S, S, 4); with ``n_levels`` > 1 glGenerateMipmap
-    builds the rest (moderngl writes cube level 0 only; a 2x2 box for power-of-two sizes)."""
+def texture_cube(ctx, faces, n_levels=1, upper=()):
+    """A GL cube map of ``faces`` (6, S, S, 4) (RGBA8, RGBA16F or RGBA32F, as texture_2d); with
+    ``n_levels`` > 1 glGenerateMipmap builds the rest, and the levels 1, 2, ... given in
+    ``upper`` (each (6, s, s, 4)) then overwrite the generated ones (moderngl writes cube
+    level 0 only, so they go through glTexSubImage2D)."""
     s = faces.shape[1]
-    tex = ctx.texture_cube((s, s), 4, dtype="f4")
+    texels, dtype = _texels(faces)
+    tex = ctx.texture_cube((s, s), 4, dtype=dtype)
     for f in range(6):
-        tex.write(f, np.ascontiguousarray(faces[f], np.float32).tobytes())
+        tex.write(f, texels[f].tobytes())
     if n_levels > 1:
         tex.build_mipmaps(0, n_levels - 1)
+    if len(upper):
+        tex.use(0)
+        for d, level in enumerate(upper, start=1):
+            for f in range(6):
+                write_cube_face(level[f], f, d)
     return tex
+
+
+def read_cube_face(size: int, face: int, level: int) -> np.ndarray:
+    """Level ``level`` of face ``face`` (GL order) of the cube map bound to unit 0, as
+    (size, size, 4) float32 (glGetTexImage)."""
+    out = np.empty((size, size, 4), np.float32)
+    gl_functions()["get"](GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, _GL_RGBA, _GL_FLOAT,
+                           out.ctypes.data)
+    return out
+
+
+def write_cube_face(texels: np.ndarray, face: int, level: int) -> None:
+    """glTexSubImage2D of (s, s, 4) ``texels`` into level ``level`` of ``face`` of the cube
+    map bound to unit 0 (uint8 texels as unsigned bytes, others as float32)."""
+    a, dtype = _texels(texels)
+    a, kind = (a, _GL_UNSIGNED_BYTE) if dtype == "f1" else (a.astype(np.float32), _GL_FLOAT)
+    gl_functions()["sub"](GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, 0, 0, a.shape[1], a.shape[0],
+                           _GL_RGBA, kind, a.ctypes.data)
 
 
 def sample_2d(ctx, levels, smp, p, lod=None, dx=None, dy=None, call="lod"):
-    """Look up a 2D RGBA float32 texture given as mip levels [(H, W, 4)...]; returns (n, 4)."""
+    """Look up a 2D texture given as mip levels [(H, W, 4)...] (see texture_2d); returns (n, 4)."""
     tex = texture_2d(ctx, levels)
     try:
         return _run(ctx, "sampler2D", tex, GL_TEXTURE_2D, smp, np.asarray(p, np.float32),
@@ -89,8 +132,8 @@ def sample_2d(ctx, levels, smp, p, lod=None, dx=None, dy=None, call="lod"):
 
 
 def sample_cube(ctx, levels, smp, p, lod=None, dx=None, dy=None, call="lod"):
-    """Look up a cube map (levels[0] is (6, S, S, 4); more levels: glGenerateMipmap builds them)."""
-    tex = texture_cube(ctx, levels[0], len(levels))
+    """Look up a cube map given as mip levels [(6, S, S, 4), (6, S/2, S/2, 4), ...]; returns (n, 4)."""
+    tex = texture_cube(ctx, levels[0], len(levels), levels[1:])
     (ctx.enable_direct if smp.seamless else ctx.disable_direct)(GL_TEXTURE_CUBE_MAP_SEAMLESS)
     try:
         return _run(ctx, "samplerCube", tex, GL_TEXTURE_CUBE_MAP, smp, np.asarray(p, np.float32),
