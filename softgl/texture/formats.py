@@ -20,6 +20,10 @@ import numpy as np
 from ..numba_config import njit_parallel, prange
 
 _FILL = np.array([0.0, 0.0, 0.0, 1.0], np.float32)
+#: the range each texel dtype stores, to which border colours are clamped (GL 4.6 §8.14.2)
+_BORDER_RANGE = {np.uint8: (0.0, 1.0),
+                 np.float16: (-float(np.finfo(np.float16).max), float(np.finfo(np.float16).max)),
+                 np.float32: (-float(np.finfo(np.float32).max), float(np.finfo(np.float32).max))}
 
 
 def srgb_to_linear(c: np.ndarray) -> np.ndarray:
@@ -106,9 +110,13 @@ class Format:
         return out
 
     def decode_border(self, color) -> np.ndarray:
-        """TEXTURE_BORDER_COLOR as this format reads it: channels it lacks are G=B=0, A=1."""
+        """TEXTURE_BORDER_COLOR as this format reads it (GL 4.6 §8.14.2): each value is
+        clamped to what the format can store, [0, 1] for uint8 (unsigned normalized, sRGB
+        too: the border is not sRGB-decoded), +-65504 for float16, +-FLT_MAX for float32;
+        channels the format lacks are G=B=0, A=1. NaN stays NaN."""
+        lo, hi = _BORDER_RANGE[self.dtype.type]
         out = _FILL.copy()
-        out[: self.channels] = np.asarray(color, np.float32)[: self.channels]
+        out[: self.channels] = np.clip(np.asarray(color, np.float64)[: self.channels], lo, hi)
         return out
 
     def store(self, rgba: np.ndarray) -> np.ndarray:
