@@ -291,15 +291,25 @@ def _div(a, b):
 
 
 @njit
-def _log2(x, approximate):
-    if approximate and x > 0 and x < math.inf:
-        m, e = math.frexp(x)
-        return np.float32(e - 1) + (np.float32(m) * np.float32(2) - np.float32(1))
+def _exact_log2(x):
+    """lod.log2 (exact): float32 log2, correctly rounded from float64."""
     if x == 0:
         return np.float32(-math.inf)
     if x < 0 or x != x:
         return np.float32(np.nan)
-    return np.float32(math.log2(np.float64(x)))   # correctly rounded, as the reference
+    return np.float32(math.log2(np.float64(x)))
+
+
+@njit
+def _log2(rho, approximate):
+    """lod.log2: log2(rho), or llvmpipe's 0.5 * fastlog2(rho * rho) when ``approximate``."""
+    if not approximate:
+        return _exact_log2(rho)
+    x = rho * rho
+    if x > 0 and x < math.inf:
+        m, e = math.frexp(x)
+        return np.float32(0.5) * (np.float32(e - 1) + (np.float32(m) * np.float32(2) - np.float32(1)))
+    return np.float32(0.5) * _exact_log2(x)
 
 
 @njit
@@ -543,7 +553,7 @@ def _fast_lod_plan(sizes, ints, fs, dsdx, dtdx, dsdy, dtdy, bias, last_rho, last
     elif rho == last_rho:
         lam = last_log
     else:
-        lam = np.float32(math.log2(np.float64(rho)))   # correctly rounded, as _log2
+        lam = np.float32(math.log2(np.float64(rho)))   # correctly rounded, as _exact_log2
         last_rho, last_log = rho, lam
     lam = _final_lambda(fs, lam, bias)
     # _mip_plan (the filter is LINEAR on both sides of the threshold)

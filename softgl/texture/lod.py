@@ -10,7 +10,12 @@ All float32. With u = s * w_base, v = t * h_base and their window derivatives:
     lambda = clamp(lambda', min_lod, max_lod)                           (eq. 8.6)
 
 A NaN lambda_base (NaN derivatives or lod) reads as 0. log2 is correctly rounded from
-float64 in both paths; ``approximate`` uses GPU-style exponent + (mantissa - 1).
+float64 in both paths. ``approximate`` (Sampler(approximate_lod=True)) computes lambda_base
+as Mesa llvmpipe does: 0.5 * fastlog2(rho^2), with fastlog2(m 2**e) = e + (m - 1) for m in
+[1, 2), the piecewise-linear log2 exact at powers of two (gallivm's lp_build_fast_log2;
+lp_build_lod_selector in lp_bld_sample.c squares rho, takes fastlog2 and halves it).
+Squaring first halves the error of the linear pieces: |0.5 fastlog2(rho^2) - log2(rho)|
+<= 0.043, where fastlog2(rho) would be off by up to 0.086.
 """
 from __future__ import annotations
 
@@ -23,14 +28,22 @@ from .sampler import MAX_TEXTURE_LOD_BIAS, Sampler
 F32 = np.float32
 
 
-def log2(x: np.ndarray, approximate: bool = False) -> np.ndarray:
-    """float32 log2; ``approximate``: piecewise linear between powers of two (exact at them)."""
+def fastlog2(x: np.ndarray) -> np.ndarray:
+    """float32 e + (m - 1) for x = m * 2**e, m in [1, 2): log2 linear between powers of two,
+    exact at them; log2's values for 0, inf, negative and NaN x."""
     with np.errstate(all="ignore"):
-        if not approximate:
-            return np.log2(x.astype(np.float64)).astype(F32)
         m, e = np.frexp(x.astype(F32))        # x = m * 2**e, m in [0.5, 1)
         approx = (e - 1).astype(F32) + (m * F32(2) - F32(1))
         return np.where(np.isfinite(x) & (x > 0), approx, np.log2(x)).astype(F32)
+
+
+def log2(rho: np.ndarray, approximate: bool = False) -> np.ndarray:
+    """lambda_base = log2(rho), float32 correctly rounded; ``approximate``: llvmpipe's
+    0.5 * fastlog2(rho * rho) (see the module docstring)."""
+    with np.errstate(all="ignore"):
+        if not approximate:
+            return np.log2(rho.astype(np.float64)).astype(F32)
+        return (F32(0.5) * fastlog2((rho * rho).astype(F32))).astype(F32)
 
 
 def scale_factor(dudx, dvdx, dudy, dvdy, max_anisotropy: float):

@@ -6,8 +6,11 @@ EXT_texture_filter_anisotropic's TEXTURE_MAX_ANISOTROPY (core in GL 4.6, §8.14.
 softgl uses its integer part as the largest tap count. ``seamless`` is
 TEXTURE_CUBE_MAP_SEAMLESS (§8.13.1). ``base_level``/``max_level`` are the texture's
 TEXTURE_BASE_LEVEL / TEXTURE_MAX_LEVEL, kept here so one object carries all lookup state.
-``approximate_lod`` replaces the exact log2 of eq. 8.6 by the piecewise-linear log2 that
-real GPUs use (exponent + mantissa - 1), for reproducing driver LODs.
+``approximate_lod`` replaces the exact lambda_base = log2(rho) of eq. 8.6 by Mesa llvmpipe's
+0.5 * fastlog2(rho^2), fastlog2 being the piecewise-linear log2 (exponent + mantissa - 1)
+of gallivm (``softgl.texture.lod``): measured on textureGrad lookups, softgl's lambda is
+then within 1e-3 of llvmpipe's on 2D textures and cube maps (tests/texture/test_approximate_lod.py),
+where the exact log2 differs by up to 0.043.
 """
 from __future__ import annotations
 
