@@ -1,16 +1,26 @@
 """Mipmap chains (GL 4.6 §8.14.4, glGenerateMipmap) and their completeness (§8.17).
 
-Level d+1 has size max(1, floor(size_d / 2)) per axis. Each texel of level d+1 is the
-area average of the level-d texels its footprint covers: for even sizes that is exactly
-the 2x2 box filter; for an odd size 2n+1 each destination texel covers 2 + 1/n source
-texels (weights by covered area), so no texel is dropped. A footprint is at most 3 texels
-wide, so the filter is separable with 3 taps per axis: O(texels), in float64, rounded
-once to float32 (tests/texture/test_mipmaps.py checks it against the dense definition).
+Level d+1 has size max(1, floor(size_d / 2)) per axis. GL 4.6 §8.14.4 leaves the filter
+that glGenerateMipmap uses to the implementation; softgl offers two (``mipmap_filter`` of
+Texture2D / TextureCube), which agree for even sizes (the 2x2 box) and differ for odd ones:
+
+* ``"area"`` (:func:`downsample`, the default): each texel of level d+1 is the area average
+  of the level-d texels its footprint covers. For an odd size 2n+1 each destination texel
+  covers 2 + 1/n source texels (weights by covered area), so no texel is dropped and the
+  mean is kept: the row (0, 3, 9) becomes 4. A footprint is at most 3 texels wide, so the
+  filter is separable with 3 taps per axis: O(texels), in float64, rounded once to float32
+  (tests/texture/test_mipmaps.py checks it against the dense definition).
+* ``"bilinear"`` (:func:`downsample_bilinear`): what Mesa's glGenerateMipmap does (a blit
+  of level d into level d+1 with LINEAR filtering): each texel of level d+1 is a LINEAR,
+  CLAMP_TO_EDGE lookup of level d at the texel's centre (§8.14.2, eq. 8.11). For an odd
+  size the taps fall between texel centres and part of the image is not read: the row
+  (0, 3, 9) becomes 3, as on llvmpipe (tests/texture/test_mipmap_filter.py).
 """
 from __future__ import annotations
 
 import numpy as np
 
+from ..enums import CLAMP_TO_EDGE, LINEAR
 from ..numba_config import njit_parallel, prange
 
 
@@ -76,6 +86,37 @@ def downsample(level: np.ndarray) -> np.ndarray:
     out = np.empty((len(fy), len(fx), level.shape[2]), np.float32)
     _separable_3tap(np.ascontiguousarray(level, np.float32), fy, ny, fx, nx, np.float64(dy * dx), out)
     return out
+
+
+def downsample_bilinear(level: np.ndarray) -> np.ndarray:
+    """(h, w, C) float32 -> (max(1, h//2), max(1, w//2), C) float32: at texel (i, j) of the
+    smaller level, the LINEAR CLAMP_TO_EDGE lookup of ``level`` at s = (i + 1/2) / w',
+    t = (j + 1/2) / h' (float32), on the current backend's sampling path."""
+    from .binding import sampler2D                 # binding and lookup import this module
+    from .lookup import textureLod
+    from .sampler import Sampler
+    from .textures import Texture2D
+
+    h, w = level.shape[:2]
+    dh, dw = max(1, h // 2), max(1, w // 2)
+    s = (np.arange(dw, dtype=np.float32) + np.float32(0.5)) / np.float32(dw)
+    t = (np.arange(dh, dtype=np.float32) + np.float32(0.5)) / np.float32(dh)
+    smp = Sampler(min_filter=LINEAR, mag_filter=LINEAR, wrap_s=CLAMP_TO_EDGE, wrap_t=CLAMP_TO_EDGE)
+    out = textureLod(sampler2D(Texture2D(level), smp), np.stack(np.meshgrid(s, t), -1), 0.0)
+    return out[..., : level.shape[2]]
+
+
+#: mipmap_filter -> the function that makes level d + 1 from level d (module docstring)
+REDUCTIONS = {"area": downsample, "bilinear": downsample_bilinear}
+
+
+def reduction(mipmap_filter: str):
+    """The downsampling function of a ``mipmap_filter`` name; ValueError naming it otherwise."""
+    if not isinstance(mipmap_filter, str):
+        raise TypeError(f"mipmap_filter: expected a string, got {type(mipmap_filter).__name__}")
+    if mipmap_filter not in REDUCTIONS:
+        raise ValueError(f"mipmap_filter: expected one of {sorted(REDUCTIONS)}, got {mipmap_filter!r}")
+    return REDUCTIONS[mipmap_filter]
 
 
 def check_chain(name: str, sizes: list[tuple[int, int]]) -> None:

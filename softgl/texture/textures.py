@@ -11,7 +11,7 @@ import numpy as np
 
 from .cube_mipmaps import average_cube_edges
 from .formats import image_format
-from .mipmaps import check_chain, downsample, full_chain_length
+from .mipmaps import check_chain, full_chain_length, reduction
 
 
 class _Texture:
@@ -19,7 +19,9 @@ class _Texture:
 
     faces = 1
 
-    def __init__(self, name: str, levels, mipmaps: bool, srgb: bool, ndim: int, smooth=None):
+    def __init__(self, name: str, levels, mipmaps: bool, srgb: bool, ndim: int, mipmap_filter: str,
+                 smooth=None):
+        downsample = reduction(mipmap_filter)
         given = list(levels) if isinstance(levels, (list, tuple)) else [levels]
         if not given:
             raise ValueError(f"{name}: expected an image or a non-empty list of levels")
@@ -74,29 +76,33 @@ class Texture2D(_Texture):
     """A 2D texture. ``image`` (H, W, C), C in 1..4, uint8 (unorm), float16 or float32.
 
     Pass a list of images to give the mip levels yourself (each half the previous, as
-    §8.14.4 sizes them), or ``mipmaps=True`` to build them as glGenerateMipmap does.
+    §8.14.4 sizes them), or ``mipmaps=True`` to build them as glGenerateMipmap does, with
+    ``mipmap_filter``: ``"area"`` (default; the area average, which keeps the mean of odd
+    sizes) or ``"bilinear"`` (Mesa's glGenerateMipmap: a LINEAR lookup at each new texel's
+    centre); both are the 2x2 box on even sizes (softgl.texture.mipmaps).
     ``srgb=True`` decodes uint8 RGB as sRGB (GL's SRGB8 / SRGB8_ALPHA8).
     """
 
-    def __init__(self, image, mipmaps: bool = False, srgb: bool = False):
-        super().__init__("image", image, mipmaps, srgb, ndim=3)
+    def __init__(self, image, mipmaps: bool = False, srgb: bool = False, mipmap_filter: str = "area"):
+        super().__init__("image", image, mipmaps, srgb, ndim=3, mipmap_filter=mipmap_filter)
 
 
 class TextureCube(_Texture):
     """A cube map. ``faces`` (6, S, S, C) in GL order +X, -X, +Y, -Y, +Z, -Z (§8.13).
 
     Faces are uploaded unflipped (row 0 is t = 0 of each face, as GL programs upload
-    skybox files). ``mipmaps=True`` builds the chain per face as glGenerateMipmap does;
-    with ``filter_across_edges=True`` each generated level then averages the texels that
-    meet across face edges and corners, so that the cube's seams stay consistent at
-    every level (no GL driver does this; off by default).
+    skybox files). ``mipmaps=True`` builds the chain per face as glGenerateMipmap does,
+    with ``mipmap_filter`` as for Texture2D; with ``filter_across_edges=True`` each
+    generated level then averages the texels that meet across face edges and corners, so
+    that the cube's seams stay consistent at every level (no GL driver does this; off by
+    default).
     """
 
     faces = 6
 
     def __init__(self, faces, mipmaps: bool = False, srgb: bool = False,
-                 filter_across_edges: bool = False):
-        super().__init__("faces", faces, mipmaps, srgb, ndim=4,
+                 filter_across_edges: bool = False, mipmap_filter: str = "area"):
+        super().__init__("faces", faces, mipmaps, srgb, ndim=4, mipmap_filter=mipmap_filter,
                          smooth=average_cube_edges if filter_across_edges else None)
 
     @staticmethod
