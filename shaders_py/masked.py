@@ -17,6 +17,6 @@ def texture_where(sampler, P, mask, fill=0.0):
     out = np.full(P.shape[:-1] + (4,), fill, np.float32)
     idx = np.flatnonzero(mask)
     if idx.size:
-        dx, dy = sg.dFdx(P), sg.dFdy(P)
+        dx, dy = sg.dFdxCoarse(P), sg.dFdyCoarse(P)           # texture()'s per-quad LOD
         out[idx] = sg.textureGrad(sampler, P[idx], dx[idx], dy[idx])
     return out

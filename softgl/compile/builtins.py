@@ -10,6 +10,7 @@ import numpy as np
 
 from ..glsl import _trace
 from ..glsl._trace import Unsupported
+from ..glsl.derivatives import current_precision
 from .sym import B, F4, Graph, Sym, _sym_graph, elementwise, lift, result_shape, select
 
 _RAD_PER_DEG = float(np.float32(np.pi / 180.0))
@@ -273,22 +274,34 @@ def vec4(*args):
     return _construct(4, args)
 
 
-def _deriv(op):
+def _deriv(axis, precision=None):
+    """The twin of a derivative: a node "dfdx_fine", "dfdy_coarse", ...; ``precision`` None
+    is the draw's (plain dFdx / dFdy), read when the shader is traced."""
     def f(p):
         g = _g(p)
         p = f32(g, p)
+        op = f"dfd{axis}_{precision or current_precision()}"
         if not isinstance(p, Sym):
             raise Unsupported(f"{op} of a uniform value")
         return elementwise(g, op, (p,), dt=F4)
     return f
 
 
-dFdx, dFdy = _deriv("dfdx"), _deriv("dfdy")
+dFdx, dFdy = _deriv("x"), _deriv("y")
+dFdxFine, dFdyFine = _deriv("x", "fine"), _deriv("y", "fine")
+dFdxCoarse, dFdyCoarse = _deriv("x", "coarse"), _deriv("y", "coarse")
 
 
-def fwidth(p):
-    g = _g(p)
-    return _op(g, "add", _op(g, "abs", dFdx(p)), _op(g, "abs", dFdy(p)))
+def _fwidth(dx, dy):
+    def f(p):
+        g = _g(p)
+        return _op(g, "add", _op(g, "abs", dx(p)), _op(g, "abs", dy(p)))
+    return f
+
+
+fwidth = _fwidth(dFdx, dFdy)
+fwidthFine = _fwidth(dFdxFine, dFdyFine)
+fwidthCoarse = _fwidth(dFdxCoarse, dFdyCoarse)
 
 
 # ----- texture lookups -----
@@ -334,10 +347,15 @@ def _per_elem(g, name, v):
     return int(lift(g, v.reshape(()), (), F4)[()])
 
 
+def _quad_grads(P):
+    """Node ids of dFdxCoarse(P) and dFdyCoarse(P): texture()'s per-quad implicit LOD."""
+    return [int(i) for i in dFdxCoarse(P).ids] + [int(i) for i in dFdyCoarse(P).ids]
+
+
 def texture(s, P, bias=None):
     g = _g(s, P, bias)
     P, dim = _coords(g, s, P)
-    grads = [int(i) for i in dFdx(P).ids] + [int(i) for i in dFdy(P).ids]
+    grads = _quad_grads(P)
     b = g.const(0.0, F4) if bias is None else _per_elem(g, "bias", bias)
     return _lookup(g, s, P, dim, "grad", grads + [b])
 
@@ -365,14 +383,15 @@ def texture_where(sampler, P, mask, fill=0.0):
     mask = mask[:, 0] if isinstance(mask, Sym) and mask.vshape == (1,) else mask
     if not isinstance(mask, Sym):
         raise Unsupported("texture_where with a uniform mask")
-    grads = [int(i) for i in dFdx(P).ids] + [int(i) for i in dFdy(P).ids]
+    grads = _quad_grads(P)
     return _lookup(g, sampler, P, dim, "grad", grads + [g.const(0.0, F4)], mask=mask, fill=fill)
 
 
 _NAMES = ["dot", "length", "distance", "cross", "normalize", "faceforward", "reflect", "refract",
           "abs", "sign", "floor", "ceil", "fract", "mod", "min", "max", "clamp", "mix", "step",
           "smoothstep", "pow", "inversesqrt", "radians", "degrees", "atan", "vec2", "vec3", "vec4",
-          "dFdx", "dFdy", "fwidth", "texture", "textureGrad", "textureLod", "texture_where"]
+          "dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse", "dFdyCoarse", "fwidthFine",
+          "fwidthCoarse", "texture", "textureGrad", "textureLod", "texture_where"]
 for _name in _NAMES:
     _trace.register(_name, globals()[_name])
 for _name, _op_name in (("exp", "exp"), ("exp2", "exp2"), ("log", "log"), ("log2", "log2"),

@@ -1,12 +1,14 @@
 """Python source of one numba kernel from a traced shader graph.
 
 Scheduling. Every live node gets a *level*: inputs are level 0, an operation takes the
-largest level of its operands, and a derivative ``dFdx(p)`` / ``dFdy(p)`` is one level
-above ``p`` (it needs ``p`` on all four fragments of the quad). Level L's operations
-form one straight-line scalar function ``_pL`` (compiled once, called for the four
-fragments of the quad in turn); between levels the kernel takes the derivatives as
-in-quad differences (coarse, as softgl.glsl.derivatives: x = f1 - f0, y = f2 - f0).
-A shader without derivatives or texture() is a single level.
+largest level of its operands, and a derivative (a "dfdx_fine", "dfdy_coarse", ... node)
+is one level above ``p`` (it needs ``p`` on all four fragments of the quad). Level L's
+operations form one straight-line scalar function ``_pL`` (compiled once, called for
+the four fragments of the quad in turn); between levels the kernel takes the
+derivatives as in-quad differences, per fragment, with the taps of
+softgl.glsl.derivatives.DIFFERENCES (fine: along the fragment's row or column; coarse:
+f1 - f0 and f2 - f0 for all four). A shader without derivatives or texture() is a
+single level.
 
 The kernel ``kernel(lo, hi, ...)`` shades quad records lo..hi-1 (it is nogil;
 compiler.run_chunks spreads chunks over threads); per record it evaluates the four
@@ -18,7 +20,11 @@ of functions compiled per sampler state (softgl.compile.lookups).
 """
 from __future__ import annotations
 
+from ..glsl.derivatives import DIFFERENCES
 from ..texture.kernels import I_NLEVELS, I_Q
+
+#: derivative node op -> (minuend, subtrahend) fragments of each of the quad's four
+_DERIVS = {f"dfd{axis}_{precision}": taps for (axis, precision), taps in DIFFERENCES.items()}
 
 _INFIX = {"add": "+", "sub": "-", "mul": "*", "div": "/", "lt": "<", "le": "<=", "gt": ">",
           "ge": ">=", "eq": "==", "ne": "!=", "xor": "!="}
@@ -65,11 +71,11 @@ def generate(nodes: list, outputs: list[int], sampler_states: list, n_params=(0,
     for i in order:
         op = nodes[i][0]
         d = _deps(nodes[i])
-        if op in ("dfdx", "dfdy"):
+        if op in _DERIVS:
             level[i] = level[d[0]] + 1
         else:
             level[i] = max((level[a] for a in d), default=0)
-    kind = {i: ("in" if nodes[i][0] == "in" else "deriv" if nodes[i][0] in ("dfdx", "dfdy") else "op")
+    kind = {i: ("in" if nodes[i][0] == "in" else "deriv" if nodes[i][0] in _DERIVS else "op")
             for i in order}
     top = max(level.values(), default=0)
     phases = [[i for i in order if kind[i] == "op" and level[i] == L] for L in range(top + 1)]
@@ -179,14 +185,14 @@ def generate(nodes: list, outputs: list[int], sampler_states: list, n_params=(0,
         lines_mod.append(f"L{slot}_{fn} = lookup_function({fn!r}, {ints!r}, [{fl}])")
     args = (["qx", "qy", "qtri", "vert", "edge", "area2", "zs", "inv_w", "front", "smooth", "flat",
              "prov", "P4", "P8"] + samp_args + ["color", "zout", "counts"])
-    # Per quad, values that cross a level (inputs and exports) live in ``val[fragment, slot]``
-    # as float64 (exact for float32 and bool), so the per-fragment code is a loop, not four
-    # copies: numba's type inference time grows with the number of variables.
-    slot_of = {i: m for m, i in enumerate(ins + [i for sig in phase_sig if sig for i in sig[1]])}
+    # Per quad, values that cross a level (inputs, derivatives and exports) live in
+    # ``val[fragment, slot]`` as float64 (exact for float32 and bool), so the per-fragment
+    # code is a loop, not four copies: numba's type inference time grows with the number
+    # of variables.
+    derivs = [i for i in order if kind[i] == "deriv"]
+    slot_of = {i: m for m, i in enumerate(ins + derivs + [i for sig in phase_sig if sig for i in sig[1]])}
 
     def read(i):
-        if kind[i] == "deriv":
-            return f"d{i}"
         dt = nodes[i][2]
         v = f"val[j, {slot_of[i]}]"
         return f"({v} != 0)" if dt == "b" else v if dt == "f8" else f"np.float32({v})"
@@ -228,15 +234,11 @@ def generate(nodes: list, outputs: list[int], sampler_states: list, n_params=(0,
         elif what[0] == "front":
             k.append(f"            {v} = 1.0 if front[t] else 0.0")
     for L, sig in enumerate(phase_sig):
-        for i in order:                            # derivatives this level needs
-            if kind[i] == "deriv" and level[i] == L:
-                a = _deps(nodes[i])[0]
-                other = 1 if nodes[i][0] == "dfdx" else 2
-                if kind[a] == "deriv":
-                    k.append(f"        d{i} = d{a} - d{a}")
-                else:
-                    m = slot_of[a]
-                    k.append(f"        d{i} = np.float32(val[{other}, {m}]) - np.float32(val[0, {m}])")
+        for i in derivs:                           # derivatives this level needs, per fragment
+            if level[i] == L:
+                m, out = slot_of[_deps(nodes[i])[0]], slot_of[i]
+                for j, (a, b) in enumerate(zip(*_DERIVS[nodes[i][0]])):
+                    k.append(f"        val[{j}, {out}] = np.float32(val[{a}, {m}]) - np.float32(val[{b}, {m}])")
         if sig is None:
             continue
         ext, exports, slots, sargs = sig

@@ -32,6 +32,7 @@ import numpy as np
 
 from ..glsl import _trace
 from ..glsl._trace import Unsupported, traceable
+from ..glsl.derivatives import check_precision, derivative_precision
 from . import codegen, lookups, runtime
 from .sym import B, F4, F8, Graph, Sym
 
@@ -161,11 +162,13 @@ def run_chunks(kernel, start: int, n: int, args: tuple):
 class FragmentCompiler:
     """The compiled form of one fragment shader: ``run`` shades quad records, or returns None (eager)."""
 
-    def __init__(self, fragment, mode="auto", *, sampling: bool = True):
-        """``sampling=False``: every lookup returns (0.5, 0.5, 0.5, 1), to profile the rest."""
+    def __init__(self, fragment, mode="auto", *, sampling: bool = True, derivatives: str = "fine"):
+        """``sampling=False``: every lookup returns (0.5, 0.5, 0.5, 1), to profile the rest.
+        ``derivatives``: the precision of plain dFdx / dFdy / fwidth (Program's option)."""
         if mode not in (True, "auto"):
             raise ValueError(f"compile: expected True, False or 'auto', got {mode!r}")
         self.fragment = fragment
+        self.derivatives = check_precision("derivatives", derivatives)
         self.mode = mode
         self.sampling = sampling
         self.failed: str | None = None
@@ -174,7 +177,7 @@ class FragmentCompiler:
     def trace(self, smooth_layout, flat_layout, uniforms):
         g = Graph()
         f = _TracedFragments(g, smooth_layout, flat_layout)
-        with _trace.tracing(), np.errstate(all="ignore"):
+        with _trace.tracing(), derivative_precision(self.derivatives), np.errstate(all="ignore"):
             out = self.fragment(f, uniforms)
         if not isinstance(out, Sym):
             raise Unsupported("a fragment shader whose colour does not depend on the fragment")

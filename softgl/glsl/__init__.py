@@ -2,14 +2,16 @@
 from .angle_trig import acos, asin, atan, cos, degrees, radians, sin, tan
 from .common import abs, ceil, clamp, floor, fract, max, min, mix, mod, sign, smoothstep, step
 from .constructors import vec2, vec3, vec4
-from .derivatives import dFdx, dFdy, fragment_stage, fwidth, in_fragment_stage
+from .derivatives import (dFdx, dFdxCoarse, dFdxFine, dFdy, dFdyCoarse, dFdyFine, fragment_stage, fwidth,
+                          fwidthCoarse, fwidthFine, in_fragment_stage)
 from .exponential import exp, exp2, inversesqrt, log, log2, pow, sqrt
 from .geometric import cross, distance, dot, faceforward, length, normalize, reflect, refract
 
 __all__ = [
     "acos", "asin", "atan", "cos", "degrees", "radians", "sin", "tan",
     "abs", "ceil", "clamp", "floor", "fract", "max", "min", "mix", "mod", "sign", "smoothstep", "step",
-    "vec2", "vec3", "vec4", "dFdx", "dFdy", "fwidth", "fragment_stage", "in_fragment_stage",
+    "vec2", "vec3", "vec4", "dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse",
+    "dFdyCoarse", "fwidthFine", "fwidthCoarse", "fragment_stage", "in_fragment_stage",
     "exp", "exp2", "inversesqrt", "log", "log2", "pow", "sqrt",
     "cross", "distance", "dot", "faceforward", "length", "normalize", "reflect", "refract",
 ]

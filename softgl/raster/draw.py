@@ -83,7 +83,7 @@ def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, inter
         f = build_fragments(tri, chunk, vout, orig_tris, clipped.smooth, interpolate,
                             program.discard)
         n = 4 * len(chunk)
-        with fragment_stage(n):
+        with fragment_stage(n, program.derivatives):
             out = np.asarray(program.fragment(f, uniforms))
         if out.shape != (n, 4):
             raise ValueError(f"fragment shader: expected a ({n}, 4) colour array, got shape {out.shape}")

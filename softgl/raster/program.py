@@ -13,9 +13,11 @@ knows statically that a shader contains ``discard``, which turns off early depth
 """
 from __future__ import annotations
 
+from ..glsl.derivatives import check_precision
+
 
 class Program:
-    """Program(vertex=vs, fragment=fs, *, flat=(), discard=False, compile="auto").
+    """Program(vertex=vs, fragment=fs, *, flat=(), discard=False, compile="auto", derivatives="fine").
 
     Args:
         vertex: the vertex shader ``vs(v, u) -> dict``.
@@ -30,12 +32,19 @@ class Program:
             only, and not for shaders that ``discard``. A new shader compiles in 2-10 s
             (each new sampler state adds about 5 s, once per machine); kernels are cached
             on disk, so later processes load them in milliseconds.
+        derivatives: what plain ``dFdx``, ``dFdy`` and ``fwidth`` compute in ``fs`` (GLSL
+            4.60 §8.14.1 leaves the choice to the implementation): "fine" (default, per
+            row and column of the quad, as Mesa llvmpipe does) or "coarse" (one value per
+            quad). ``dFdxFine``, ``dFdxCoarse`` and the others are what their names say
+            either way; the implicit LOD of ``texture()`` is per quad in both
+            (softgl.glsl.derivatives).
 
     Further options (such as compiling ``fs`` into a fused per-tile kernel, see draw.py)
     are keyword-only, so they can be added without breaking callers.
     """
 
-    def __init__(self, vertex, fragment, *, flat=(), discard: bool = False, compile="auto"):
+    def __init__(self, vertex, fragment, *, flat=(), discard: bool = False, compile="auto",
+                 derivatives: str = "fine"):
         for name, fn in (("vertex", vertex), ("fragment", fragment)):
             if not callable(fn):
                 raise TypeError(f"{name}: expected a callable shader, got {type(fn).__name__}")
@@ -48,6 +57,7 @@ class Program:
         if compile not in (True, False, "auto"):
             raise ValueError(f"compile: expected True, False or 'auto', got {compile!r}")
         self.compile = compile
+        self.derivatives = check_precision("derivatives", derivatives)
         self._compiler = None
 
     @property
@@ -57,5 +67,5 @@ class Program:
             return None
         if self._compiler is None:
             from ..compile import FragmentCompiler
-            self._compiler = FragmentCompiler(self.fragment, self.compile)
+            self._compiler = FragmentCompiler(self.fragment, self.compile, derivatives=self.derivatives)
         return self._compiler

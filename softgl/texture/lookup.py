@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..glsl._trace import traceable
-from ..glsl.derivatives import dFdx, dFdy, in_fragment_stage
+from ..glsl.derivatives import dFdxCoarse, dFdyCoarse, in_fragment_stage
 from ..numba_config import current_backend
 from . import filter_reference, kernels
 from .binding import _BoundSampler, sampler2D
@@ -75,10 +75,12 @@ def _run(s, P, lod=None, dpdx=None, dpdy=None, bias=None) -> np.ndarray:
 @traceable
 def texture(s, P, bias=None) -> np.ndarray:
     """GLSL texture(): implicit LOD from the 2x2-quad derivatives of P in a fragment stage
-    (GL 4.6 §8.14.1, coarse dFdx/dFdy), level-of-detail 0 elsewhere (as in a vertex shader)."""
+    (GL 4.6 §8.14.1), one per quad (dFdxCoarse / dFdyCoarse, as llvmpipe's per-quad LOD,
+    whatever the draw's derivative precision), level-of-detail 0 elsewhere (as in a
+    vertex shader)."""
     P = _coords("P", s, P)
     if in_fragment_stage():
-        return _run(s, P, dpdx=dFdx(P), dpdy=dFdy(P), bias=bias)
+        return _run(s, P, dpdx=dFdxCoarse(P), dpdy=dFdyCoarse(P), bias=bias)
     return _run(s, P, lod=0.0, bias=bias)
 
 

@@ -35,7 +35,7 @@ def test_derivatives_outside_a_fragment_stage_raise():
         sg.dFdx(np.ones((4, 1)))
 
 
-def test_derivatives_are_coarse_per_quad_and_exact_on_affine_functions():
+def test_derivatives_are_exact_on_affine_functions():
     # Quad-major layout: (x, y), (x+1, y), (x, y+1), (x+1, y+1) for two quads.
     xy = np.array([[0, 0], [1, 0], [0, 1], [1, 1], [2, 0], [3, 0], [2, 1], [3, 1]], np.float32)
     p = 3.0 * xy[:, :1] - 2.0 * xy[:, 1:] + 0.25
