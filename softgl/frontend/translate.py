@@ -16,7 +16,6 @@ import re
 import numpy as np
 
 from .. import glsl as _glsl
-from ..texture import lookup as _lookup
 from . import ast as A
 from . import builtin_variables as BV
 from .errors import GLSLError
@@ -1156,7 +1155,7 @@ class Translator:
         if have < need:
             self.error(f"not enough components for constructor '{t}': {need} needed, {have} given", e)
         if t.is_matrix and any(at.is_matrix for _, at in args):
-            self.error(f"a matrix constructor from a matrix takes exactly one argument", e)
+            self.error("a matrix constructor from a matrix takes exactly one argument", e)
         codes = ", ".join(c for c, _ in args)
         if t.is_matrix:
             return f"_rt.matrix({t.shape[0]}, {t.shape[1]}, {codes})", t

@@ -7,7 +7,8 @@ from .common import (abs, ceil, clamp, floatBitsToInt, floatBitsToUint, floor, f
                      intBitsToFloat, isinf, isnan, ldexp, max, min, mix, mod, modf, round, roundEven,
                      sign, smoothstep, step, trunc, uintBitsToFloat)
 from .constructors import vec2, vec3, vec4
-from .derivatives import dFdx, dFdy, fragment_stage, fwidth, in_fragment_stage
+from .derivatives import (dFdx, dFdxCoarse, dFdxFine, dFdy, dFdyCoarse, dFdyFine, fragment_stage, fwidth,
+                          fwidthCoarse, fwidthFine, in_fragment_stage)
 from .exponential import exp, exp2, inversesqrt, log, log2, pow, sqrt
 from .geometric import cross, distance, dot, faceforward, length, normalize, reflect, refract
 from .integer import (bitCount, bitfieldExtract, bitfieldInsert, bitfieldReverse, findLSB, findMSB,
@@ -24,7 +25,8 @@ __all__ = [
     "abs", "ceil", "clamp", "floatBitsToInt", "floatBitsToUint", "floor", "fma", "fract", "frexp",
     "intBitsToFloat", "isinf", "isnan", "ldexp", "max", "min", "mix", "mod", "modf", "round", "roundEven",
     "sign", "smoothstep", "step", "trunc", "uintBitsToFloat",
-    "vec2", "vec3", "vec4", "dFdx", "dFdy", "fwidth", "fragment_stage", "in_fragment_stage",
+    "vec2", "vec3", "vec4", "dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse",
+    "dFdyCoarse", "fwidthFine", "fwidthCoarse", "fragment_stage", "in_fragment_stage",
     "exp", "exp2", "inversesqrt", "log", "log2", "pow", "sqrt",
     "cross", "distance", "dot", "faceforward", "length", "normalize", "reflect", "refract",
     "bitCount", "bitfieldExtract", "bitfieldInsert", "bitfieldReverse", "findLSB", "findMSB",
