@@ -67,8 +67,10 @@ class _Task:
                 f"({time.perf_counter() - self.started:.1f} s)".replace("  ", " "))
             return
         if self._bar is None:
-            self._bar = tqdm(total=self.total, desc=f"softgl: {self.description}", file=sys.stderr,
-                             leave=False, initial=self.done - 1)
+            self._bar = tqdm(total=self.total, desc=f"softgl: {self.description}", file=sys.stderr, leave=False,
+                             mininterval=0, initial=self.done - 1,
+                             bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} [{elapsed}] {postfix}")
+            self._bar.start_t -= time.perf_counter() - self.started     # elapsed from the task's start
         self._bar.set_postfix_str(label, refresh=False)
         self._bar.update(1)
 

@@ -2,14 +2,18 @@
 import sys
 
 import numba
+import pytest
 
 from softgl import progress
 
 
-def _terminal(monkeypatch, delay=0.0):
-    """stderr as a terminal (pytest swaps sys.stderr only when the test starts), no delay."""
+def _terminal(monkeypatch, delay=0.0, tqdm=False):
+    """stderr as a terminal (pytest swaps sys.stderr only when the test starts), no delay;
+    without tqdm (the plain lines) unless ``tqdm``."""
     monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
     monkeypatch.setattr(progress, "DELAY_S", delay)
+    if not tqdm:
+        monkeypatch.setitem(sys.modules, "tqdm", None)      # import tqdm raises ImportError
 
 
 def test_progress_shows_each_step_of_the_outermost_task(monkeypatch, capsys):
@@ -22,6 +26,16 @@ def test_progress_shows_each_step_of_the_outermost_task(monkeypatch, capsys):
     lines = capsys.readouterr().err.splitlines()
     assert len(lines) == 2
     assert lines[0].startswith("softgl: render 8x8: 1/2 surface") and "2/2 halo" in lines[1]
+
+
+def test_with_tqdm_installed_a_bar_shows_the_steps(monkeypatch, capsys):
+    pytest.importorskip("tqdm")
+    _terminal(monkeypatch, tqdm=True)
+    with progress.task("render 8x8", total=2) as task:
+        task.step("surface")
+        task.step("halo")
+    err = capsys.readouterr().err
+    assert "softgl: render 8x8" in err and "2/2" in err and "halo" in err
 
 
 def test_no_progress_when_quiet_or_not_a_terminal(monkeypatch, capsys):
