@@ -132,7 +132,10 @@ def write_image(path, image, flip: bool = True) -> None:
         if not ok:
             raise OSError(f"{path}: writing failed ({_hide(err, tmp, path)})")
         os.chmod(tmp, 0o666 & ~_umask())   # mkstemp makes 0600; give the file normal permissions
-        os.replace(tmp, path)
+        try:
+            os.replace(tmp, path)
+        except OSError as exc:
+            raise type(exc)(f"{path}: cannot write image ({exc.strerror})") from None
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)

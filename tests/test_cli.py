@@ -173,3 +173,30 @@ def test_night_asked_for_without_data_is_an_error(monkeypatch, capsys, tmp_path)
     code, _, err = _run(capsys, "render", "orbit", "--effects", "day,night", "-o", str(tmp_path / "o.png"))
     _one_line_error(code, err, "effect 'night' has no data")
     assert not Path(tmp_path / "o.png").exists()
+
+
+def test_a_failed_rename_names_the_target_not_the_temporary(tmp_path, monkeypatch):
+    import softgl.io as sio
+
+    def refuse(src, dst):
+        raise PermissionError(13, "Permission denied", src, None, dst)
+
+    monkeypatch.setattr(sio.os, "replace", refuse)
+    with pytest.raises(PermissionError) as caught:
+        write_image(tmp_path / "x.png", np.zeros((2, 2, 3), np.float32))
+    assert str(caught.value) == f"{tmp_path / 'x.png'}: cannot write image (Permission denied)"
+    assert os.listdir(tmp_path) == []
+
+
+def test_convert_errors_name_the_target_not_the_temporary(tmp_path, capsys, monkeypatch):
+    from softgl.envmap import convert
+
+    def disk_full(path, image, flip=True):
+        raise OSError(f"{path}: writing failed (No space left on device)")
+
+    src = tmp_path / "pano.png"
+    write_image(src, np.zeros((8, 16, 3), np.float32))
+    monkeypatch.setattr(convert, "write_image", disk_full)
+    code, _, err = _run(capsys, "convert", str(src), str(tmp_path / "c.png"), "--to", "cross")
+    _one_line_error(code, err, f"{tmp_path / 'c.png'}: writing failed")
+    assert ".softgl-" not in err[0] and os.listdir(tmp_path) == ["pano.png"]

@@ -118,7 +118,10 @@ def _write_all(files: list[tuple[str, np.ndarray, bool]]) -> None:
             fd, tmp = tempfile.mkstemp(prefix=".softgl-", suffix=os.path.splitext(path)[1], dir=folder)
             os.close(fd)
             staged.append((tmp, path))
-            write_image(tmp, image, flip=flip)
+            try:
+                write_image(tmp, image, flip=flip)
+            except (OSError, ValueError) as exc:      # name the target, never the temporary
+                raise type(exc)(str(exc).replace(tmp, path)) from None
         # Keep what each target held before, so a failed rename can put everything back.
         for tmp, path in staged:
             backup = None
