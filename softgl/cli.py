@@ -205,7 +205,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"softgl {__version__}")
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("-q", "--quiet", action="store_true",
-                        help="no compile notice or progress display (errors still print)")
+                        help="print only errors and results: no notes, compile notice or progress")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for name, (text, add_arguments, run, epilog_fn) in COMMANDS.items():
         p = sub.add_parser(name, help=text, description=text, parents=[common], epilog_fn=epilog_fn)

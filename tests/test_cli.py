@@ -168,6 +168,17 @@ def test_orbit_keeps_night_when_the_data_exists(monkeypatch, tmp_path):
     assert "night" in OrbitScene().effects and OrbitScene().notes == []
 
 
+def test_render_orbit_as_the_readme_writes_it_notes_what_it_left_out(monkeypatch, capsys, tmp_path):
+    _no_night_lights(monkeypatch)
+    out = tmp_path / "orbit.png"
+    code, _, err = _run(capsys, "render", "orbit", "-o", str(out), "--size", "32x24", "--set", "cube_size=8")
+    assert code == 0, err
+    assert any("note: effect 'night' left out" in line for line in err)
+    assert read_image(out).shape == (24, 32, 4)
+    code, _, err = _run(capsys, "render", "orbit", "-o", str(out), "--size", "32x24", "--set", "cube_size=8", "-q")
+    assert code == 0 and err == []
+
+
 def test_night_asked_for_without_data_is_an_error(monkeypatch, capsys, tmp_path):
     _no_night_lights(monkeypatch)
     code, _, err = _run(capsys, "render", "orbit", "--effects", "day,night", "-o", str(tmp_path / "o.png"))
