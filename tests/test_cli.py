@@ -168,8 +168,46 @@ def test_orbit_keeps_night_when_the_data_exists(monkeypatch, tmp_path):
     assert "night" in OrbitScene().effects and OrbitScene().notes == []
 
 
+def test_render_orbit_as_the_readme_writes_it_notes_what_it_left_out(monkeypatch, capsys, tmp_path):
+    _no_night_lights(monkeypatch)
+    out = tmp_path / "orbit.png"
+    code, _, err = _run(capsys, "render", "orbit", "-o", str(out), "--size", "32x24", "--set", "cube_size=8")
+    assert code == 0, err
+    assert any("note: effect 'night' left out" in line for line in err)
+    assert read_image(out).shape == (24, 32, 4)
+    code, _, err = _run(capsys, "render", "orbit", "-o", str(out), "--size", "32x24", "--set", "cube_size=8", "-q")
+    assert code == 0 and err == []
+
+
 def test_night_asked_for_without_data_is_an_error(monkeypatch, capsys, tmp_path):
     _no_night_lights(monkeypatch)
     code, _, err = _run(capsys, "render", "orbit", "--effects", "day,night", "-o", str(tmp_path / "o.png"))
     _one_line_error(code, err, "effect 'night' has no data")
     assert not Path(tmp_path / "o.png").exists()
+
+
+def test_a_failed_rename_names_the_target_not_the_temporary(tmp_path, monkeypatch):
+    import softgl.io as sio
+
+    def refuse(src, dst):
+        raise PermissionError(13, "Permission denied", src, None, dst)
+
+    monkeypatch.setattr(sio.os, "replace", refuse)
+    with pytest.raises(PermissionError) as caught:
+        write_image(tmp_path / "x.png", np.zeros((2, 2, 3), np.float32))
+    assert str(caught.value) == f"{tmp_path / 'x.png'}: cannot write image (Permission denied)"
+    assert os.listdir(tmp_path) == []
+
+
+def test_convert_errors_name_the_target_not_the_temporary(tmp_path, capsys, monkeypatch):
+    from softgl.envmap import convert
+
+    def disk_full(path, image, flip=True):
+        raise OSError(f"{path}: writing failed (No space left on device)")
+
+    src = tmp_path / "pano.png"
+    write_image(src, np.zeros((8, 16, 3), np.float32))
+    monkeypatch.setattr(convert, "write_image", disk_full)
+    code, _, err = _run(capsys, "convert", str(src), str(tmp_path / "c.png"), "--to", "cross")
+    _one_line_error(code, err, f"{tmp_path / 'c.png'}: writing failed")
+    assert ".softgl-" not in err[0] and os.listdir(tmp_path) == ["pano.png"]
