@@ -91,3 +91,11 @@ def test_user_property_test_passes():
     namespace = {}
     exec(compile(BLOCKS[1], "README property test", "exec"), namespace)
     namespace["test_my_glass_always_returns_a_unit_direction"]()
+
+
+def test_glsl_snippet_runs():
+    namespace = {}
+    exec(compile(next(b for b in BLOCKS if "from_glsl" in b), "README GLSL", "exec"), namespace)
+    color = namespace["fb"].color
+    assert color[0, 0, 3] == 0 and color[32, 32, 3] == 1          # outside / inside the disc
+    assert "def " in namespace["python_source"]
