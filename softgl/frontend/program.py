@@ -106,6 +106,32 @@ def _value(t: GType, raw, name: str):
 _PATH = re.compile(r"\.(\w+)|\[(\d+)\]")
 
 
+def uniform_type(types: dict, key: str) -> GType | None:
+    """The type of the uniform part named ``key`` ("s.m", "a[2]", ...), or None."""
+    root = re.match(r"\w+", key)
+    t = types.get(root.group()) if root else None
+    for m in _PATH.finditer(key, root.end() if root else 0):
+        if t is None:
+            return None
+        if m.group(1):
+            t = dict(t.fields).get(m.group(1)) if t.is_struct and not t.dims else None
+        else:
+            t = t.element if t.dims else None
+    return t
+
+
+def sampler_names(name: str, t: GType):
+    """The names of every sampler inside a uniform of type ``t`` (GL 4.6 §7.3.1)."""
+    if t.is_sampler and not t.dims:
+        yield name
+    elif t.dims:
+        for i in range(t.dims[0]):
+            yield from sampler_names(f"{name}[{i}]", t.element)
+    elif t.is_struct:
+        for f, ft in t.fields:
+            yield from sampler_names(f"{name}.{f}", ft)
+
+
 def _set_uniforms(G, stage: Stage, uniforms) -> None:
     """Uniform values by GLSL name; ``"s.m"`` and ``"a[2]"`` name parts (GL 4.6 §7.6)."""
     types = dict(stage.uniforms(), **{n: stage.types[n] for n in stage.builtins_used
@@ -119,16 +145,11 @@ def _set_uniforms(G, stage: Stage, uniforms) -> None:
             setattr(G, name, _default_uniform(name, t))
     for key, raw in given.items():
         root = re.match(r"\w+", key)
-        if root is None or root.group() == key or root.group() not in types:
+        t = uniform_type(types, key)
+        if root.group() == key or t is None:
             continue
-        path, t = [], types[root.group()]
-        for m in _PATH.finditer(key, root.end()):
-            if m.group(1):
-                path.append(("f", m.group(1)))
-                t = dict(t.fields)[m.group(1)]
-            else:
-                path.append(("i", int(m.group(2))))
-                t = t.element
+        path = [("f", m.group(1)) if m.group(1) else ("i", int(m.group(2)))
+                for m in _PATH.finditer(key, root.end())]
         setattr(G, root.group(), store(getattr(G, root.group()), path, _value(t, raw, key)))
 
 

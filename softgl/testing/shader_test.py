@@ -19,7 +19,7 @@ import numpy as np
 
 from .. import raster
 from ..frontend.errors import GLSLError
-from ..frontend.program import GLSLProgram
+from ..frontend.program import GLSLProgram, sampler_names
 from ..frontend.translate import Unsupported
 from ..texture import Sampler, Texture2D, sampler2D
 
@@ -153,14 +153,15 @@ class Runner:
 
     # ----- drawing -----
     def uniform_values(self) -> dict:
+        """The uniforms set so far; a sampler's value is the texture unit it reads (0 unset)."""
+        types = {**self.program.vertex.uniforms(), **self.program.fragment.uniforms()}
         out = dict(self.uniforms)
-        for stage in (self.program.vertex, self.program.fragment):
-            for name, t in stage.uniforms().items():
-                if t.is_sampler:
-                    unit = int(np.asarray(self.uniforms.get(name, 0)).reshape(-1)[0])
-                    if unit not in self.textures:
-                        raise Skip(f"sampler '{name}' reads texture unit {unit}, which has no texture")
-                    out[name] = self.sampler(unit)
+        for name, t in types.items():
+            for key in sampler_names(name, t):
+                unit = int(np.asarray(self.uniforms.get(key, 0)).reshape(-1)[0])
+                if unit not in self.textures:
+                    raise Skip(f"sampler '{key}' reads texture unit {unit}, which has no texture")
+                out[key] = self.sampler(unit)
         return out
 
     def sampler(self, unit):
