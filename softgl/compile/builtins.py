@@ -224,19 +224,33 @@ def mod(x, y):
     return _op(g, "sub", x, _op(g, "mul", y, _op(g, "floor", _op(g, "div", x, y))))
 
 
+def _pick(g, x, y, op):
+    """softgl.glsl.common._min / _max: y where x is NaN or ``op`` orders y before x, else x."""
+    take_y = logical(g, "or", (_cmp(g, "ne", x, x), _cmp(g, op, y, x)))
+    return select(g, take_y, y, x)
+
+
+def _min(g, x, y):
+    return _pick(g, x, y, "lt")
+
+
+def _max(g, x, y):
+    return _pick(g, x, y, "gt")
+
+
 def min(x, y):
     g = _g(x, y)
-    return _op(g, "min", f32(g, x), f32(g, y))
+    return _min(g, f32(g, x), f32(g, y))
 
 
 def max(x, y):
     g = _g(x, y)
-    return _op(g, "max", f32(g, x), f32(g, y))
+    return _max(g, f32(g, x), f32(g, y))
 
 
 def clamp(x, minVal, maxVal):
     g = _g(x, minVal, maxVal)
-    return _op(g, "min", _op(g, "max", f32(g, x), f32(g, minVal)), f32(g, maxVal))
+    return _min(g, _max(g, f32(g, x), f32(g, minVal)), f32(g, maxVal))
 
 
 def _is_bool(x) -> bool:
@@ -261,8 +275,7 @@ def step(edge, x):
 def smoothstep(edge0, edge1, x):
     g = _g(edge0, edge1, x)
     e0, e1, x = f32(g, edge0), f32(g, edge1), f32(g, x)
-    t = _op(g, "min", _op(g, "max", _op(g, "div", _op(g, "sub", x, e0), _op(g, "sub", e1, e0)), 0.0),
-            1.0)
+    t = _min(g, _max(g, _op(g, "div", _op(g, "sub", x, e0), _op(g, "sub", e1, e0)), 0.0), 1.0)
     return _op(g, "mul", _op(g, "mul", t, t), _op(g, "sub", 3.0, _op(g, "mul", 2.0, t)))
 
 

@@ -109,18 +109,39 @@ def mod(x, y):
         return (x - y * np.floor(x / y))[()]
 
 
+def _min(x, y):
+    if x.dtype != np.float32:
+        return np.minimum(x, y)
+    return np.where(np.isnan(x) | (y < x), y, x)
+
+
+def _max(x, y):
+    if x.dtype != np.float32:
+        return np.maximum(x, y)
+    return np.where(np.isnan(x) | (x < y), y, x)
+
+
 @traceable
 def min(x, y):
-    """Component-wise minimum of float, int or uint (§8.3: ``y < x ? y : x``); NaN in either gives NaN here."""
+    """Component-wise minimum of float, int or uint: ``y < x ? y : x`` (§8.3).
+
+    Where one operand is NaN the other is returned, as llvmpipe does (GLSL leaves NaN
+    undefined; this is IEEE 754 minNum): ``x`` is replaced by ``y`` where ``x`` is NaN,
+    and the formula returns ``x`` where ``y`` is. Between ±0 the formula returns ``x``.
+    """
     x, y = unify(x=x, y=y)
-    return np.minimum(x, y)[()]
+    return _min(x, y)[()]
 
 
 @traceable
 def max(x, y):
-    """Component-wise maximum of float, int or uint (§8.3: ``x < y ? y : x``); NaN in either gives NaN here."""
+    """Component-wise maximum of float, int or uint: ``x < y ? y : x`` (§8.3).
+
+    NaN as in :func:`min`: the other operand is returned, ``max(NaN, -42.0) == -42.0``
+    (llvmpipe's result), and ``max(NaN, NaN)`` is NaN. Between ±0 it returns ``x``.
+    """
     x, y = unify(x=x, y=y)
-    return np.maximum(x, y)[()]
+    return _max(x, y)[()]
 
 
 @traceable
@@ -128,10 +149,10 @@ def clamp(x, minVal, maxVal):
     """``min(max(x, minVal), maxVal)`` for float, int or uint (§8.3).
 
     GLSL leaves ``minVal > maxVal`` undefined; softgl evaluates the formula, so the
-    result is ``maxVal`` there.
+    result is ``maxVal`` there. With min and max's NaN rule, ``clamp(NaN, 0, 1) == 0``.
     """
     x, lo, hi = unify(x=x, minVal=minVal, maxVal=maxVal)
-    return np.minimum(np.maximum(x, lo), hi)[()]
+    return _min(_max(x, lo), hi)[()]
 
 
 @traceable
@@ -166,12 +187,13 @@ def smoothstep(edge0, edge1, x):
 
     GLSL leaves ``edge0 >= edge1`` undefined. softgl evaluates the formula: for
     ``edge0 > edge1`` that is a reversed step; for ``edge0 == edge1`` the quotient is
-    ±inf (clamped to 0 or 1) or NaN at ``x == edge0``.
+    ±inf (clamped to 0 or 1) or NaN at ``x == edge0``, which the clamp makes 0 (clamp's
+    NaN rule, as for a NaN x: ``smoothstep(0, 1, NaN) == 0``, as on llvmpipe).
     """
     e0, e1, x = broadcast(edge0=as_float32("edge0", edge0), edge1=as_float32("edge1", edge1),
                           x=as_float32("x", x))
     with quiet():
-        t = np.minimum(np.maximum((x - e0) / (e1 - e0), _ZERO), _ONE)
+        t = _min(_max((x - e0) / (e1 - e0), _ZERO), _ONE)
         return (t * t * (np.float32(3.0) - np.float32(2.0) * t))[()]
 
 

@@ -194,3 +194,13 @@ def test_unpack_and_bit_casts_match_llvmpipe(gl):
             got = np.concatenate([got, np.zeros_like(got[:, :1])], -1)
         np.testing.assert_allclose(got, expected, rtol=0, atol=0 if "Half" in expr or "Bits" in expr else 1e-7,
                                    err_msg=expr)
+
+
+def test_min_max_clamp_smoothstep_return_the_number_beside_a_nan_as_llvmpipe(gl):
+    specials = np.float32([np.nan, -np.inf, np.inf, -0.0, 0.0, 0.5, -42.0])
+    a, b = (np.stack(np.meshgrid(specials, specials), -1).reshape(-1, 2)[:, k:k + 1].repeat(3, 1) for k in (0, 1))
+    for expr, got in [("min(a, b)", sg.min(a, b)), ("max(a, b)", sg.max(a, b)),
+                      ("clamp(a, vec3(-1.0), b)", sg.clamp(a, -1.0, b)), ("clamp(vec3(0.25), a, b)", sg.clamp(0.25, a, b)),
+                      ("smoothstep(0.0, 1.0, a)", sg.smoothstep(0.0, 1.0, a))]:
+        expected = evaluate(expr, {"a": a, "b": b}, components=3)
+        np.testing.assert_array_equal(got, expected, err_msg=expr)
