@@ -141,3 +141,13 @@ def test_uint_clamp_stays_in_range(x):
 
 def test_sign_of_signed_zero_is_positive_zero():
     assert sg.sign(np.float32([-0.0, 0.0])).view(np.uint32).tolist() == [0, 0]
+
+
+def test_min_max_clamp_smoothstep_with_nan_return_the_other_operand():
+    nan = np.float32(np.nan)
+    assert float(sg.max(nan, -42.0)) == -42.0 and float(sg.min(1.0, nan)) == 1.0
+    assert np.isnan(sg.min(nan, nan)) and float(sg.clamp(nan, 0.0, 1.0)) == 0.0
+    assert float(sg.smoothstep(0.0, 1.0, nan)) == 0.0
+    # between ±0 the spec's formula returns x
+    assert np.signbit(sg.min(np.float32(-0.0), 0.0)) and not np.signbit(sg.min(np.float32(0.0), -0.0))
+    assert np.signbit(sg.max(np.float32(-0.0), 0.0))
