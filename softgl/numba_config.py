@@ -4,6 +4,8 @@ Every kernel is compiled with ``cache=True`` so that the first-call compile cost
 paid once per machine, not once per process. ``NUMBA_DISABLE_JIT=1`` turns every
 kernel into its plain-Python twin, which is how the test suite checks that the fast
 path and its interpreted form agree (and how NUMBA_BOUNDSCHECK-style debugging works).
+A compilation (not a load from the disk cache) is announced once per process on stderr
+(:mod:`softgl.progress`), so a first draw that waits for numba says why.
 """
 from __future__ import annotations
 
@@ -11,6 +13,8 @@ import contextlib
 import contextvars
 
 import numba
+
+from . import progress  # noqa: F401  registers the one-time notice when numba compiles
 
 #: Serial kernel: cached, no fast-math (GLSL float32 semantics need IEEE rounding and NaN).
 njit = numba.njit(cache=True, nogil=True, fastmath=False)

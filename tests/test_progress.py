@@ -1,4 +1,5 @@
 """What softgl says while it works: the compile notice and progress on long work."""
+import os
 import sys
 
 import numba
@@ -89,3 +90,23 @@ def test_without_a_subject_the_notice_names_the_kernel(capsys, monkeypatch):
     assert add_three(1) == 4
     (line,) = capsys.readouterr().err.splitlines()
     assert "compiling numba kernels for " in line and line.split(" for ")[1].split(":")[0].endswith(".add_three")
+
+
+def test_a_first_draw_of_a_new_shader_says_it_compiles(tmp_path):
+    """The library, not only the command line: a fresh kernel cache, one sg.draw, one notice."""
+    import subprocess
+
+    script = """
+import numpy as np
+import softgl as sg
+fb = sg.Framebuffer(8, 8)
+tri = np.float32([[-1, -1], [3, -1], [-1, 3]])
+vs = lambda v, u: {"gl_Position": sg.vec4(v.a_pos, 0.0, 1.0), "v_p": v.a_pos}
+fs = lambda f, u: sg.vec4(f.v_p * 0.25 + 0.5, 0.125, 1.0)
+sg.draw(fb, sg.Program(vertex=vs, fragment=fs), attributes={"a_pos": tri})
+"""
+    env = dict(os.environ, SOFTGL_CACHE=str(tmp_path))
+    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    notices = [line for line in done.stderr.splitlines() if "compiling numba kernels" in line]
+    assert len(notices) == 1 and "for a new fragment shader" in notices[0], done.stderr
