@@ -27,9 +27,6 @@ from .. import progress
 from ..io import check_output_path, write_image
 from ..numba_config import use_backend
 
-SCENE_NAMES = ("earth", "envmap", "orbit")
-
-
 def _scenes() -> dict:
     from . import earth, envmap_scene, orbit
 
@@ -70,7 +67,7 @@ def describe_scene(name: str) -> str:
 def scenes_help() -> str:
     """The scenes with their effects and option names, for ``softgl render --help``."""
     lines = ["scenes (softgl render SCENE --list shows an option's default):"]
-    for name in SCENE_NAMES:
+    for name in _scenes():
         lines += [f"  {name}: effects {', '.join(_all_effects(name))}",
                   textwrap.fill(f"options: {', '.join(f.name for f in _options(_scenes()[name][0]))}", 88,
                                 initial_indent="    ", subsequent_indent="      ")]
@@ -138,8 +135,8 @@ def build_scene(name_or_file: str, options: dict):
 def render_command(args) -> None:
     """Entry point of ``softgl render`` (see softgl.cli)."""
     if args.list:
-        if args.scene not in SCENE_NAMES:
-            raise ValueError(f"--list: unknown scene {args.scene!r}; built-in scenes are {', '.join(SCENE_NAMES)}")
+        if args.scene not in _scenes():
+            raise ValueError(f"--list: unknown scene {args.scene!r}; built-in scenes are {', '.join(_scenes())}")
         print(describe_scene(args.scene))
         return
     options = {}
