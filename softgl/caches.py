@@ -5,8 +5,8 @@ The root is ``$SOFTGL_CACHE``, else ``~/.cache/softgl``. It holds ``kernels/``
 filter benchmarks' reference images) and ``derived/``: arrays computed from data files (the Earth's relief, its clouds) that
 take seconds to rebuild. A derived array is keyed by what it is computed from -- each
 source file's path, size and modification time, the parameters, and the source of the
-module that computes it -- so editing either makes a new entry, never a stale hit.
-Writes are atomic (a temporary file renamed into place), so a killed process leaves
+module that computes it -- so editing either makes a new entry, never a stale hit,
+and the new entry replaces the older ones of its name. Writes are atomic (a temporary file renamed into place), so a killed process leaves
 no half-written entry.
 """
 from __future__ import annotations
@@ -15,6 +15,7 @@ import hashlib
 import inspect
 import json
 import os
+import re
 import shutil
 import tempfile
 from pathlib import Path
@@ -62,9 +63,10 @@ def cached_arrays(name: str, build, sources=(), code=(), **params) -> dict[str, 
 
     ``sources`` are the files ``build`` reads, ``code`` the modules it runs besides its
     own, and ``params`` the values it depends on (JSON-serialisable); they form the key
-    (see the module docstring). Stored arrays come back memory-mapped copy-on-write:
-    loading costs nothing until a page is read, and writing to one changes only this
-    process's copy.
+    (see the module docstring); inputs to keep side by side need different names, as
+    storing replaces the entries of the same name. Stored arrays come back memory-mapped
+    copy-on-write: loading costs nothing until a page is read, and writing to one changes
+    only this process's copy.
     """
     modules = {inspect.getmodule(build), *code} - {None}
     code_hash = hashlib.sha256("".join(sorted(inspect.getsource(m) for m in modules)).encode()).hexdigest()
@@ -88,4 +90,9 @@ def cached_arrays(name: str, build, sources=(), code=(), **params) -> dict[str, 
     except OSError:                         # a read-only or raced cache costs time, not correctness
         if staging is not None:
             shutil.rmtree(staging, ignore_errors=True)
+        return arrays
+    stale = re.compile(re.escape(name) + "-[0-9a-f]{24}")
+    for old in folder.iterdir():            # what this name was built from before is out of date
+        if old != entry and stale.fullmatch(old.name):
+            shutil.rmtree(old, ignore_errors=True)
     return arrays

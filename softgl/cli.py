@@ -75,7 +75,6 @@ def _info(args) -> None:
     import numpy
 
     from . import data
-    from .caches import cache_folders, folder_size
     from .numba_config import threading_summary
     from .testing import llvmpipe
 
@@ -97,20 +96,25 @@ def _info(args) -> None:
     for name, where in data.inventory().items():
         print(f"  {name}: {where}")
     print("caches (softgl cache clear empties them):")
+    _print_caches("  ")
+
+
+def _print_caches(indent: str = "") -> None:
+    from .caches import cache_folders, folder_size
+
     for name, path in cache_folders().items():
-        print(f"  {name}: {path} ({folder_size(path) / 1e6:.1f} MB)")
+        print(f"{indent}{name}: {path} ({folder_size(path) / 1e6:.1f} MB)")
 
 
 def _cache(args) -> None:
-    from .caches import cache_folders, clear_caches, folder_size
+    from .caches import clear_caches
 
     if args.action == "clear":
         freed = clear_caches()
         print(f"softgl cache: cleared {sum(freed.values()) / 1e6:.1f} MB "
               f"({', '.join(f'{k} {v / 1e6:.1f} MB' for k, v in freed.items())})")
     else:
-        for name, path in cache_folders().items():
-            print(f"{name}: {path} ({folder_size(path) / 1e6:.1f} MB)")
+        _print_caches()
 
 
 def _render(args) -> None:

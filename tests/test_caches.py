@@ -44,6 +44,14 @@ def test_a_changed_source_or_parameter_rebuilds(root, tmp_path):
     os.utime(source, ns=(1, 1))
     cached_arrays("thing", _counting_build(calls), (source,), scale=2)
     assert len(calls) == 3
+    assert len(list((root / "derived").iterdir())) == 1                   # the newest replaced the others
+
+
+def test_entries_of_other_names_are_kept(root):
+    cached_arrays("thing", _counting_build([]))
+    cached_arrays("thing-2", _counting_build([]))
+    cached_arrays("thing", _counting_build([]), scale=3)
+    assert sorted(p.name.rsplit("-", 1)[0] for p in (root / "derived").iterdir()) == ["thing", "thing-2"]
 
 
 def test_an_unreadable_entry_is_rebuilt(root):

@@ -77,8 +77,8 @@ def load_cube(source: str, size: int = 512) -> np.ndarray:
     (2:1) is converted with prefiltering.
     """
     if source == "procedural":
-        return cached_arrays("procedural-sky", lambda: {"faces": procedural_cube(size)},
-                             code=(cube,), size=size)["faces"]
+        return cached_arrays(f"procedural-sky-{size}", lambda: {"faces": procedural_cube(size)},
+                             code=(cube,))["faces"]
     paths = [p.strip() for p in source.split(",")]
     if len(paths) == 6:
         faces = [read_image(p, flip=False) for p in paths]
