@@ -130,9 +130,14 @@ def _bench(args) -> None:
 
 
 def _convert(args) -> None:
+    import time
+
+    from . import progress
     from .envmap.convert import convert_file
 
-    convert_file(args.input, args.output, to=args.to, size=args.size)
+    started = time.perf_counter()
+    written = convert_file(args.input, args.output, to=args.to, size=args.size)
+    progress.say(f"softgl convert: wrote {', '.join(written)} in {time.perf_counter() - started:.1f} s")
 
 
 def _warmup(args) -> None:

@@ -106,6 +106,7 @@ def test_convert_takes_wxh_or_n(tmp_path, capsys, size, shape):
     write_image(src, np.random.default_rng(0).random((16, 32, 3), np.float32))
     code, _, err = _run(capsys, "convert", str(src), str(tmp_path / "e.png"), "--to", "equirect", "--size", size)
     assert code == 0, err
+    assert err[-1].startswith(f"softgl convert: wrote {tmp_path / 'e.png'} in ")
     assert read_image(tmp_path / "e.png").shape == shape
 
 
