@@ -308,11 +308,11 @@ def test_cli_bad_input_exits_2_with_one_line(cli_files, capsys, argv, words):
                                   ["render", "envmap", "--backend", "cuda"], ["bench", "nosuchsuite"],
                                   ["frobnicate"], ["convert", "a.png", "b.png"]])
 def test_cli_usage_errors_exit_2(argv, capsys):
-    """argparse usage errors (bad --size, unknown choice, missing --to): exit status 2."""
-    with pytest.raises(SystemExit) as info:
-        cli.main(argv)
-    assert info.value.code == 2
-    assert "error:" in capsys.readouterr().err
+    """argparse usage errors (bad --size, unknown choice, missing --to): exit status 2, one
+    error line on stderr."""
+    assert cli.main(argv) == 2
+    errors = [line for line in capsys.readouterr().err.splitlines() if "error:" in line]
+    assert len(errors) == 1
 
 
 def test_cli_render_disk_full_leaves_no_file(tmp_path, capsys, monkeypatch):
