@@ -10,7 +10,7 @@ glint on the lit side, cloud shadows where the sun is up.
 import numpy as np
 
 import softgl as sg
-from shaders_py.masked import texture_where
+from softgl.texture.masked import texture_where
 
 EFFECTS = ("day", "night", "specular", "clouds", "bump", "atmosphere", "stars")
 

@@ -8,7 +8,7 @@ sampled only where the Fresnel weight (or total internal reflection) asks for it
 import numpy as np
 
 import softgl as sg
-from shaders_py.masked import texture_where
+from softgl.texture.masked import texture_where
 
 EFFECTS = ("skybox", "reflect", "refract", "fresnel", "dispersion")
 

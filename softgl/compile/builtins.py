@@ -509,7 +509,7 @@ def textureLod(s, P, lod):
 
 
 def texture_where(sampler, P, mask, fill=0.0):
-    """shaders_py.masked.texture_where: ``if mask: textureGrad(P, dFdx(P), dFdy(P)) else fill``."""
+    """softgl.texture.masked.texture_where: ``if mask: textureGrad(P, dFdx(P), dFdy(P)) else fill``."""
     g = _g(sampler, P, mask)
     P, dim = _coords(g, sampler, P)
     if isinstance(mask, Sym) and mask.vshape not in ((), (1,)):

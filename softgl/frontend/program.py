@@ -18,7 +18,8 @@ from . import builtin_variables as BV
 from .errors import GLSLError
 from .parser import parse
 from .preprocess import preprocess
-from .runtime import convert, store
+from ..glsl._trace import Traced
+from .runtime import convert, store, vector
 from .translate import Translator
 from .types import GType
 
@@ -225,7 +226,7 @@ class GLSLProgram:
     def program(self, compile="auto") -> Program:
         flat = tuple(src for src, t, interp in self.varyings.values() if interp == "flat")
         p = Program(vertex=self.run_vertex, fragment=self.run_fragment, flat=flat,
-                    discard=self.fragment.discards, compile=False)
+                    discard=self.fragment.discards, compile=compile)
         p.glsl = self
         return p
 
@@ -279,14 +280,20 @@ class GLSLProgram:
         return np.broadcast_to(np.asarray(value), (n,) + t.value_shape).astype(np.float32)
 
     def run_fragment(self, f, u):
+        """The fragment stage over ``f``'s fragments; also traced by softgl.compile, where
+        ``f``'s values are symbolic and have no fragment axis."""
         st = self.fragment
-        n = len(f.gl_FragCoord)
-        G = self._globals(st, n, u)
+        traced = isinstance(f.gl_FragCoord, Traced)
+        n = None if traced else len(f.gl_FragCoord)
+        G = self._globals(st, n or 1, u)
+        G._n = n
         for name, (src, t, _) in self.varyings.items():
-            value = np.asarray(getattr(f, src)).reshape((n,) + t.value_shape)
+            value = getattr(f, src)
+            if not traced:
+                value = np.asarray(value).reshape((n,) + t.value_shape)
             setattr(G, name, convert(value, t.dtype))
-        G.gl_FragCoord = np.asarray(f.gl_FragCoord, np.float32)
-        G.gl_FrontFacing = np.asarray(f.gl_FrontFacing).reshape(n, 1)
+        G.gl_FragCoord = f.gl_FragCoord if traced else np.asarray(f.gl_FragCoord, np.float32)
+        G.gl_FrontFacing = f.gl_FrontFacing[..., None] if traced else np.asarray(f.gl_FrontFacing).reshape(n, 1)
         with np.errstate(all="ignore"):
             st.init(G)
             st.main(G, True)
@@ -304,12 +311,12 @@ class GLSLProgram:
             outs = list(st.outputs().items())
             if not outs:
                 return np.zeros((n, 4), np.float32)
-            name, var = min(outs, key=lambda o: 0)
+            name, var = outs[0]            # the first declared output is location 0
             c = getattr(G, name)
-            c = np.asarray(c).reshape(np.shape(c)[0], -1)
-            if c.shape[1] < 4:
-                c = np.concatenate([c, np.broadcast_to(np.array([0, 0, 1], c.dtype)[c.shape[1] - 1:],
-                                                       (c.shape[0], 4 - c.shape[1]))], axis=1)
+            if var.type.size < 4:          # a float / vec2 / vec3 output: (x, y, 0, 1) as GL writes it
+                c = vector(np.float32, 4, c, *[np.array([[v]], np.float32) for v in (0, 0, 1)[var.type.size - 1:]])
+        if n is None:                  # traced: the colour's per-fragment value itself
+            return convert(c, np.float32)
         return np.ascontiguousarray(np.broadcast_to(convert(c, np.float32), (n, 4)))
 
 

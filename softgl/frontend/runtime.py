@@ -14,8 +14,16 @@ from __future__ import annotations
 import numpy as np
 
 from .. import glsl as _glsl
+from ..glsl._trace import Traced, Unsupported
 from ..texture import lookup as _lookup
-from ..glsl.derivatives import in_fragment_stage
+from ..texture.masked import texture_where
+
+# While softgl.compile traces a shader, per-fragment values are symbolic (Traced, with no
+# fragment axis) and uniform values stay numpy arrays; every helper below takes both.
+
+
+def _traced(*xs) -> bool:
+    return any(isinstance(x, Traced) for x in xs)
 
 # ----- masks -----
 
@@ -29,6 +37,8 @@ def _normal(m):
 
 def cond(c):
     """A bool (N, 1) or (1, 1) condition as a mask."""
+    if _traced(c):
+        return c              # traced: (k, 1), so it broadcasts against vectors as it should
     c = np.asarray(c)
     if c.size == 1:
         return bool(c.reshape(()))
@@ -37,7 +47,7 @@ def cond(c):
 
 def land(m, c):
     """Mask ``m`` restricted to where mask or condition ``c`` holds."""
-    if not isinstance(c, (bool, np.ndarray)) or (isinstance(c, np.ndarray) and c.ndim != 1):
+    if not isinstance(c, (bool, np.ndarray, Traced)) or (isinstance(c, np.ndarray) and c.ndim != 1):
         c = cond(c)
     if m is False or c is False:
         return False
@@ -45,7 +55,7 @@ def land(m, c):
         return c
     if c is True:
         return m
-    return _normal(m & c)
+    return (m & c) if _traced(m, c) else _normal(m & c)
 
 
 def lnot(m):
@@ -68,11 +78,14 @@ def lor(a, b):
         return b
     if b is False:
         return a
-    return _normal(a | b)
+    return (a | b) if _traced(a, b) else _normal(a | b)
 
 
-def alive(m) -> bool:
-    return m is not False and (m is True or bool(m.any()))
+def loop_mask(m):
+    """A loop's mask: a loop whose trip count differs per fragment is not traced."""
+    if _traced(m):
+        raise Unsupported("a loop whose trip count depends on the fragment")
+    return m
 
 
 def merge(m, new, old):
@@ -81,6 +94,8 @@ def merge(m, new, old):
         return new
     if m is False:
         return old
+    if _traced(m, new, old):
+        return np.where(m, new, old)
     if isinstance(old, dict):
         return {k: merge(m, new[k], old[k]) for k in old}
     if isinstance(old, list):
@@ -126,6 +141,8 @@ def store(x, path, value, m=True):
         k = min(max(key, 0), len(x) - 1)
         out[k] = store(x[k], rest, value, m)
         return out
+    if _traced(x, value, m):
+        return _store_components(x, kind, key, rest, value, m)
     if kind == "i":
         sel = (slice(None), min(max(key, 0), x.shape[1] - 1))
         if x.ndim == 2:                    # a vector's component keeps its (N, 1) shape
@@ -138,11 +155,38 @@ def store(x, path, value, m=True):
     return out
 
 
+def _store_components(x, kind, key, rest, value, m):
+    """store() into a vector's components, rebuilt from single components (traced values)."""
+    if rest or _rank(x) > 1:
+        raise Unsupported("assignment into a per-fragment array or matrix")
+    parts = [x[..., i:i + 1] for i in range(_count(x))]
+    chosen = [key] if kind == "i" else list(key)
+    for j, i in enumerate(chosen):
+        parts[i] = merge(m, value[..., j:j + 1], parts[i])
+    return np.concatenate(parts, axis=-1)
+
+
+def _count(x) -> int:
+    return x.vshape[-1] if isinstance(x, Traced) else np.shape(x)[-1]
+
+
+def _rank(x) -> int:
+    """Axes of one value (1 for vectors and scalars, 2 for matrices and arrays)."""
+    return len(x.vshape) if isinstance(x, Traced) else np.ndim(x) - 1
+
+
 # ----- reads -----
 
 def index(x, i):
     """``x[i]`` for a per-invocation or uniform index i: (N, 1) int array or int (§5.7)."""
+    if _traced(i):
+        raise Unsupported("indexing with a per-fragment index")
     i = np.asarray(i).reshape(-1)
+    if _traced(x):
+        if _rank(x) > 1:
+            raise Unsupported("a per-fragment array or matrix")
+        k = min(max(int(i[0]), 0), _count(x) - 1)
+        return x[..., k:k + 1]
     if isinstance(x, list):
         if i.size == 1:
             return x[min(max(int(i[0]), 0), len(x) - 1)]
@@ -164,8 +208,16 @@ def index(x, i):
 
 def convert(x, dtype):
     """A value converted to ``dtype`` as GLSL converts (float -> int truncates; -> bool is != 0)."""
-    x = np.asarray(x)
     dtype = np.dtype(dtype)
+    if _traced(x):
+        if x.dtype == dtype:
+            return x
+        if dtype == np.bool_:
+            return x != 0
+        if dtype.kind != "f":
+            raise Unsupported("integer per-fragment values")
+        return x.astype(dtype)
+    x = np.asarray(x)
     if x.dtype == dtype:
         return x
     if dtype == np.bool_:
@@ -187,6 +239,10 @@ def _components(a, dtype):
 
 def vector(dtype, n, *args):
     """vecN / scalar constructor: components of the arguments in order, or one scalar filled."""
+    if _traced(*args):
+        comps = [c for a in args for c in (convert(a, dtype)[..., i:i + 1] for i in range(_count(a)))]
+        comps = comps * n if len(comps) == 1 else comps[:n]
+        return comps[0] if n == 1 else np.concatenate(comps, axis=-1)
     parts = [_components(a, dtype) for a in args]
     if len(parts) == 1 and parts[0].shape[1] == 1:
         return np.repeat(parts[0], n, axis=1)
@@ -198,6 +254,8 @@ def vector(dtype, n, *args):
 def matrix(cols, rows, *args):
     """matCxR constructor (§5.4.2): a scalar on the diagonal, a matrix copied over the
     identity, or components in column-major order."""
+    if _traced(*args):
+        raise Unsupported("a per-fragment matrix")
     if len(args) == 1:
         a = convert(args[0], np.float32)
         if a.ndim == 3:
@@ -212,6 +270,8 @@ def matrix(cols, rows, *args):
 
 def array(*elements):
     """An array constructor (§5.4.4): elements stacked after the invocation axis."""
+    if _traced(*elements):
+        raise Unsupported("a per-fragment array")
     if isinstance(elements[0], (dict, list)) or not isinstance(elements[0], np.ndarray):
         return list(elements)
     lanes = _lanes(*elements)
@@ -274,6 +334,10 @@ def shift_right(a, b):
 
 def equal(a, b):
     """``a == b`` for any type: (N, 1) bool, true where every component is equal (§5.9)."""
+    if _traced(a, b):
+        if isinstance(a, (dict, list)):
+            raise Unsupported("comparing per-fragment structs or arrays")
+        return (a == b).all(axis=-1)[..., None]
     if isinstance(a, dict):
         out = np.ones((1, 1), bool)
         for k in a:
@@ -301,18 +365,21 @@ def texture(m, lanes, function, sampler, coords, *extra):
     Implicit-LOD lookups under a partial mask take their derivatives over the whole quad
     arrays first, then sample the active invocations alone (as ``texture()`` would there).
     """
+    fn = getattr(_lookup, "texture" if function == "texture_bias" else function)
+    if _traced(m, coords, *extra):
+        if m is True or function != "texture":
+            return fn(sampler, coords, *extra)
+        return texture_where(sampler, coords, m[..., 0])
     coords = _broadcast(coords, lanes)
     extra = [_broadcast(e, lanes) for e in extra]
-    fn = getattr(_lookup, "texture" if function == "texture_bias" else function)
     if m is True:
         return fn(sampler, coords, *extra)
     out = np.zeros((lanes, 4), np.float32)
     idx = np.flatnonzero(_broadcast(m, lanes)) if m is not False else np.zeros(0, int)
     if idx.size == 0:
         return out
-    if function == "texture" and in_fragment_stage() and not extra:
-        dx, dy = _glsl.dFdx(coords), _glsl.dFdy(coords)
-        out[idx] = _lookup.textureGrad(sampler, coords[idx], dx[idx], dy[idx])
+    if function == "texture" and not extra and _glsl.in_fragment_stage():
+        return texture_where(sampler, coords, _broadcast(m, lanes))
     else:
         out[idx] = fn(sampler, coords[idx], *[e[idx] for e in extra])
     return out
@@ -326,7 +393,9 @@ def texture_size(sampler, lod):
 
 def derivative(function, x, lanes):
     """dFdx / dFdy / fwidth of a value (uniform values have zero derivatives)."""
+    if _traced(x):
+        return getattr(_glsl, function)(x)
     x = np.asarray(x)
     if x.shape[0] == 1:
-        return np.zeros((lanes,) + x.shape[1:], np.float32)
+        return np.zeros((lanes or 1,) + x.shape[1:], np.float32)
     return getattr(_glsl, function)(x)

@@ -557,7 +557,7 @@ class Translator:
                 self.mask_scope = outer_scope + 0.5      # the loop variable's scope differs
                 if cond is not None and not (isinstance(s, A.While) and s.do):
                     c = self.loop_condition(cond)
-                    self.emit(f"{active} = _rt.land({active}, {c})")
+                    self.emit(f"{active} = _rt.loop_mask(_rt.land({active}, {c}))")
             self.emit(f"if {active} is False:")
             self.emit("    break")
             body = self.tmp("_m")
@@ -577,7 +577,7 @@ class Translator:
                 if isinstance(s, A.While) and s.do:
                     self.emit(f"{active} = _rt.andnot({active}, _r)")
                     c = self.loop_condition(cond)
-                    self.emit(f"{active} = _rt.land({active}, {c})")
+                    self.emit(f"{active} = _rt.loop_mask(_rt.land({active}, {c}))")
                     self.emit(f"if {active} is False:")
                     self.emit("    break")
         self.scopes.pop()

@@ -170,9 +170,7 @@ class Runner:
         return sampler2D(tex, Sampler(**state))
 
     def draw(self, attributes: dict, tris):
-        prog = self.program.program()
-        if self.compile:
-            prog.compile = "auto"
+        prog = self.program.program(compile="auto" if self.compile else False)
         attrs = {}
         for name in list(self.program.vertex.inputs()) + [n for n in self.program.vertex.builtins_used]:
             if name in attributes:

@@ -11,10 +11,10 @@ void main() { uv = a_pos * 0.5 + 0.5; gl_Position = vec4(a_pos, 0.0, 1.0); }
 """
 
 
-def shade(fragment: str, uniforms=None, size=4) -> np.ndarray:
-    """(size, size, 4) float32 colour, row 0 at the bottom."""
+def shade(fragment: str, uniforms=None, size=4, compile=False) -> np.ndarray:
+    """(size, size, 4) float32 colour, row 0 at the bottom (eager unless ``compile``)."""
     fb = sg.Framebuffer(size, size)
-    sg.draw(fb, sg.Program.from_glsl(VERTEX, fragment), attributes={"a_pos": QUAD},
+    sg.draw(fb, sg.Program.from_glsl(VERTEX, fragment, compile=compile), attributes={"a_pos": QUAD},
             uniforms=uniforms or {}, depth_test=False)
     return fb.color
 

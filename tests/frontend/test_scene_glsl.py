@@ -1,7 +1,10 @@
 """The shipped scenes' GLSL twins, run through the front end, render what the Python shaders do."""
+import warnings
+
 import numpy as np
 import pytest
 
+from softgl.compile import CompileFallbackWarning
 from softgl.scene import earth, envmap_scene
 from softgl.scene.frame import render_frame, with_glsl_shaders
 from softgl.testing.llvmpipe_frame import psnr
@@ -22,6 +25,10 @@ def test_glsl_twin_renders_the_python_image(module, scene, min_psnr):
     glsl = render_frame(with_glsl_shaders(module.build_frame(scene), compile=False))
     assert np.isfinite(glsl).all()
     assert psnr(python, glsl) >= min_psnr
+    with warnings.catch_warnings():            # and through the compiler, with no fallback
+        warnings.simplefilter("error", CompileFallbackWarning)
+        compiled = render_frame(with_glsl_shaders(module.build_frame(scene), compile=True))
+    assert psnr(python, compiled) >= min_psnr
 
 
 def test_glsl_envmap_on_softgl_matches_llvmpipe_running_the_same_source(gl):
