@@ -463,6 +463,8 @@ def _per_elem(g, name, v):
         if v.vshape != (1,):
             raise ValueError(f"{name}: expected shape (..., 1) or a float, got (k, {v.vshape})")
         return int(v.ids[0])
+    if isinstance(v, float):                 # a Python number: a literal
+        return g.const(v, F4)
     if np.size(v) != 1:
         raise ValueError(f"{name}: expected shape (..., 1) or a float, got {np.shape(v)}")
     return int(lift(g, v.reshape(()), (), F4)[()])
