@@ -16,6 +16,7 @@ import numpy as np
 from ..glsl import _trace
 from ..glsl._trace import Unsupported
 from ..glsl.derivatives import current_precision
+from ..texture.lookup import texel_offset
 from .sym import B, F4, F8, Graph, Sym, _concatenate, _sym_graph, elementwise, lift, logical, select
 
 _RAD_PER_DEG = float(np.float32(np.pi / 180.0))
@@ -446,9 +447,9 @@ def _coords(g, s, P):
     return P, dim
 
 
-def _lookup(g, s, P, dim, kind, extra, mask=None, fill=0.0):
+def _lookup(g, s, P, dim, kind, extra, mask=None, fill=0.0, offset=(0, 0)):
     """A 'tex' node and its 4 component nodes. kind: 'grad' (extra = dPdx ids + dPdy ids) or 'lod'."""
-    slot = g.sampler_slot(s)
+    slot = g.sampler_slot(s, offset)
     m = -1 if mask is None else int(lift(g, mask, (), B)[()])
     coords = tuple(int(i) for i in P.ids)
     node = g.add("tex", (slot, dim, kind, coords, tuple(extra), m, repr(float(np.float32(fill)))), F4)
@@ -475,26 +476,77 @@ def _quad_grads(P):
     return [int(i) for i in dFdxCoarse(P).ids] + [int(i) for i in dFdyCoarse(P).ids]
 
 
-def texture(s, P, bias=None):
+def _implicit(s, P, bias, offset):
     g = _g(s, P, bias)
     P, dim = _coords(g, s, P)
     grads = _quad_grads(P)
     b = g.const(0.0, F4) if bias is None else _per_elem(g, "bias", bias)
-    return _lookup(g, s, P, dim, "grad", grads + [b])
+    return _lookup(g, s, P, dim, "grad", grads + [b], offset=offset)
 
 
-def textureGrad(s, P, dPdx, dPdy):
+def _explicit_grad(s, P, dPdx, dPdy, offset):
     g = _g(s, P, dPdx, dPdy)
     P, dim = _coords(g, s, P)
     gx = lift(g, f32(g, dPdx), (dim,), F4).tolist()
     gy = lift(g, f32(g, dPdy), (dim,), F4).tolist()
-    return _lookup(g, s, P, dim, "grad", gx + gy + [g.const(0.0, F4)])
+    return _lookup(g, s, P, dim, "grad", gx + gy + [g.const(0.0, F4)], offset=offset)
+
+
+def _explicit_lod(s, P, lod, offset):
+    g = _g(s, P, lod)
+    P, dim = _coords(g, s, P)
+    return _lookup(g, s, P, dim, "lod", [_per_elem(g, "lod", lod), g.const(0.0, F4)], offset=offset)
+
+
+def texture(s, P, bias=None):
+    return _implicit(s, P, bias, (0, 0))
+
+
+def textureGrad(s, P, dPdx, dPdy):
+    return _explicit_grad(s, P, dPdx, dPdy, (0, 0))
 
 
 def textureLod(s, P, lod):
-    g = _g(s, P, lod)
-    P, dim = _coords(g, s, P)
-    return _lookup(g, s, P, dim, "lod", [_per_elem(g, "lod", lod), g.const(0.0, F4)])
+    return _explicit_lod(s, P, lod, (0, 0))
+
+
+def textureOffset(s, P, offset, bias=None):
+    return _implicit(s, P, bias, texel_offset("textureOffset", s, offset))
+
+
+def textureLodOffset(s, P, lod, offset):
+    return _explicit_lod(s, P, lod, texel_offset("textureLodOffset", s, offset))
+
+
+def textureGradOffset(s, P, dPdx, dPdy, offset):
+    return _explicit_grad(s, P, dPdx, dPdy, texel_offset("textureGradOffset", s, offset))
+
+
+def _projected(s, P):
+    """textureProj's P.xy / P.z (vec3) or P.xy / P.w (vec4), as lookup._projected."""
+    from ..texture.binding import sampler2D
+    if not isinstance(s, sampler2D):
+        raise TypeError(f"s: the textureProj functions take a sampler2D, got {type(s).__name__}")
+    if not isinstance(P, Sym):
+        raise Unsupported("a texture lookup at uniform coordinates")
+    g = _g(P)
+    P = f32(g, P)
+    if P.vshape not in ((3,), (4,)):
+        raise ValueError(f"P: expected shape (..., 3) or (..., 4) for textureProj, got (k, {P.vshape})")
+    n = P.vshape[0]
+    return _op(g, "div", P[..., :2], P[..., n - 1:n])
+
+
+def textureProj(s, P, bias=None):
+    return texture(s, _projected(s, P), bias)
+
+
+def textureProjLod(s, P, lod):
+    return textureLod(s, _projected(s, P), lod)
+
+
+def textureProjGrad(s, P, dPdx, dPdy):
+    return textureGrad(s, _projected(s, P), dPdx, dPdy)
 
 
 def texture_where(sampler, P, mask, fill=0.0):
@@ -514,7 +566,8 @@ _NAMES = ["dot", "length", "distance", "cross", "normalize", "faceforward", "ref
           "abs", "sign", "floor", "ceil", "fract", "mod", "min", "max", "clamp", "mix", "step",
           "smoothstep", "pow", "inversesqrt", "radians", "degrees", "atan", "vec2", "vec3", "vec4",
           "dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse", "dFdyCoarse", "fwidthFine",
-          "fwidthCoarse", "texture", "textureGrad", "textureLod", "texture_where",
+          "fwidthCoarse", "texture", "textureGrad", "textureLod", "textureProj", "textureProjLod",
+          "textureProjGrad", "textureOffset", "textureLodOffset", "textureGradOffset", "texture_where",
           "modf", "isnan", "isinf", "fma", "lessThan", "lessThanEqual", "greaterThan",
           "greaterThanEqual", "equal", "notEqual", "any", "all", "not_", "mul"]
 for _name in _NAMES:

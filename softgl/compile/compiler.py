@@ -209,7 +209,7 @@ class FragmentCompiler:
             op = exc.operation if isinstance(exc, Unsupported) else f"{type(exc).__name__}: {exc}"
             return self._fail(exc, f"{op} (at {_where(exc, self.fragment)})")
         traced = time.perf_counter()
-        src, summary = codegen.generate(g.nodes, outs, [s.state for s in g.samplers],
+        src, summary = codegen.generate(g.nodes, outs, g.sampler_states(),
                                        (len(g.params[F4]), len(g.params[F8])), self.sampling)
         try:
             module = load_module(src, "fs")

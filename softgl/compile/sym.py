@@ -45,6 +45,7 @@ class Graph:
         self._index: dict = {}
         self.params = {F4: [], F8: []}
         self.samplers: list = []          # bound sampler objects, by slot
+        self.sampler_offsets: list = []   # the texel offset (du, dv) of each slot's lookups
 
     def add(self, op: str, args: tuple, dtype: str) -> int:
         key = (op, args, dtype)
@@ -66,12 +67,20 @@ class Graph:
         self.params[dtype].append(value)
         return self.add("param", (slot,), dtype)
 
-    def sampler_slot(self, s) -> int:
-        for i, t in enumerate(self.samplers):
-            if t is s:
+    def sampler_slot(self, s, offset=(0, 0)) -> int:
+        """The slot of bound sampler ``s`` read with texel offset ``offset`` (textureOffset & co.)."""
+        for i, (t, o) in enumerate(zip(self.samplers, self.sampler_offsets)):
+            if t is s and o == offset:
                 return i
         self.samplers.append(s)
+        self.sampler_offsets.append(offset)
         return len(self.samplers) - 1
+
+    def sampler_states(self) -> list:
+        """The packed (ints, floats) state of each slot (kernels.pack, with its texel offset)."""
+        from ..texture.kernels import with_offset
+        return [(with_offset(s.state[0], o) if any(o) else s.state[0], s.state[1])
+                for s, o in zip(self.samplers, self.sampler_offsets)]
 
     def cast(self, i: int, dtype: str) -> int:
         src = self.nodes[i]

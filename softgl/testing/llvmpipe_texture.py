@@ -16,26 +16,28 @@ from .llvmpipe import (GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_S
 GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515
 _GL_RGBA, _GL_FLOAT, _GL_UNSIGNED_BYTE = 0x1908, 0x1406, 0x1401
 
-_VS = """#version 330
+_VS = """#version 450
 uniform {kind} tex;
 in {pvec} in_p; in float in_lod; in {pvec} in_dx; in {pvec} in_dy;
 out vec4 out_c;
 void main() {{ out_c = {call}; }}
 """
+#: ``call``: one of these names, or any vec4 GLSL expression of tex, in_p, in_lod, in_dx, in_dy
+#: (in_p is vec2 for a sampler2D, vec3 for a samplerCube, vec4 where ``p`` has 4 columns)
 _CALLS = {"lod": "textureLod(tex, in_p, in_lod)", "grad": "textureGrad(tex, in_p, in_dx, in_dy)",
           "fetch": "texelFetch(tex, ivec2(in_p), int(in_lod))"}
 
 
 @functools.lru_cache(maxsize=None)
-def _program(ctx, kind, call):
-    pvec = "vec2" if kind == "sampler2D" else "vec3"
-    return ctx.program(vertex_shader=_VS.format(kind=kind, pvec=pvec, call=_CALLS[call]),
+def _program(ctx, kind, call, dim):
+    pvec = f"vec{dim}"
+    return ctx.program(vertex_shader=_VS.format(kind=kind, pvec=pvec, call=_CALLS.get(call, call)),
                        varyings=["out_c"])
 
 
 def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call):
     n, dim = p.shape
-    prog = _program(ctx, kind, call)
+    prog = _program(ctx, kind, call, dim)
     lod = np.broadcast_to(np.asarray(0.0 if lod is None else lod, np.float32).reshape(-1), (n,))
     dx = np.zeros_like(p) if dx is None else dx
     dy = np.zeros_like(p) if dy is None else dy
@@ -47,7 +49,7 @@ def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call):
     if layout is None:  # the compiler dropped unused inputs: skip them with padding
         keep = {"in_p": f"{dim}f", "in_lod": "1f", "in_dx": f"{dim}f", "in_dy": f"{dim}f"}
         layout = " ".join(keep[a] if a in prog else f"{keep[a][0]}x4" for a in keep)
-    vao = ctx.vertex_array(prog, [(vbo, layout, *names)])
+    vao = ctx.vertex_array(prog, [(vbo, layout, *names)] if names else [])
     out = ctx.buffer(reserve=n * 16)
     tex.use(0)
     apply_sampler_state(target, smp)

@@ -4,10 +4,14 @@ Two paths, one semantics: ``filter_reference`` (numpy, reads like the spec) and
 ``kernels`` (numba, the default); ``softgl.use_backend("numpy")`` selects the reference.
 """
 from .binding import sampler2D, samplerCube
-from .lookup import texelFetch, texture, textureGrad, textureLod, textureSize
+from .lookup import (texelFetch, texelFetchOffset, texture, textureGrad, textureGradOffset, textureLod,
+                     textureLodOffset, textureOffset, textureProj, textureProjGrad, textureProjLod,
+                     textureQueryLevels, textureSize)
 from .sampler import Sampler
 from .textures import Texture2D, TextureCube
 from .verify import verify
 
 __all__ = ["Texture2D", "TextureCube", "Sampler", "sampler2D", "samplerCube", "texture",
-           "textureLod", "textureGrad", "texelFetch", "textureSize", "verify"]
+           "textureLod", "textureGrad", "texelFetch", "textureSize", "textureProj", "textureProjLod",
+           "textureProjGrad", "textureQueryLevels", "texelFetchOffset", "textureOffset",
+           "textureLodOffset", "textureGradOffset", "verify"]

@@ -6,7 +6,8 @@ bit for bit. For coordinates (n, 2) on a Texture2D or directions (n, 3) on a Tex
 1. cube: face and (s, t) by Table 8.19 (``cube_faces``), derivatives by the quotient rule;
 2. lambda from the lod or the derivatives, and the level plan of §8.14.3 (``lod``);
 3. per level, a NaN coordinate reads as 0; u = s * w, v = t * h (float32, clamped to
-   +-2**30); NEAREST takes texel (floor u, floor v); LINEAR blends i0 = floor(u - 1/2),
+   +-2**30), plus the texel offset (du, dv) of textureOffset & co. (§8.14.2: the same
+   integer offset in the texels of every level; it does not change lambda); NEAREST takes texel (floor u, floor v); LINEAR blends i0 = floor(u - 1/2),
    i1 = i0 + 1 with alpha = frac(u - 1/2) (eq. 8.11), summing t00, t10, t01, t11 in this
    order; coordinates wrap per Table 8.20, or, on a seamless cube, cross to the adjacent
    face (§8.13.1: a corner texel is the mean of the three real ones; NEAREST clamps);
@@ -24,10 +25,11 @@ F32 = np.float32
 U_LIMIT = F32(2.0 ** 30)
 
 
-def _texel_space(x: np.ndarray, size: np.ndarray) -> np.ndarray:
+def _texel_space(x: np.ndarray, size: np.ndarray, offset: int = 0) -> np.ndarray:
     with np.errstate(all="ignore"):
         x = np.where(np.isnan(x), F32(0), x)
-        return np.clip(x * size.astype(F32), -U_LIMIT, U_LIMIT)
+        u = np.clip(x * size.astype(F32), -U_LIMIT, U_LIMIT)
+        return u + F32(offset) if offset else u
 
 
 def _fetch(tex, image, w, i, j, border):
@@ -55,10 +57,10 @@ def _texel(tex, smp, face, level, i, j, w, h, border):
                     np.where(oi[:, None], across_s, np.where(oj[:, None], across_t, own)))
 
 
-def sample_level(tex, smp, face, level, s, t, linear, border):
+def sample_level(tex, smp, face, level, s, t, linear, border, offset=(0, 0)):
     """tau of one level per lookup: NEAREST or LINEAR where ``linear`` (§8.14.2), (n, 4)."""
     w, h = tex.sizes[level, 0], tex.sizes[level, 1]
-    u, v = _texel_space(s, w), _texel_space(t, h)
+    u, v = _texel_space(s, w, offset[0]), _texel_space(t, h, offset[1])
     with np.errstate(all="ignore"):
         ni, nj = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
         if tex.faces == 6 and smp.seamless:                     # NEAREST: CLAMP_TO_EDGE
@@ -75,10 +77,10 @@ def sample_level(tex, smp, face, level, s, t, linear, border):
     return np.where(linear[:, None], bilinear, nearest).astype(F32)
 
 
-def _filtered(tex, smp, face, s, t, lam, border):
+def _filtered(tex, smp, face, s, t, lam, border, offset):
     linear, d1, d2, frac = lod.mip_plan(lam, smp, last_level(tex, smp))
-    tau1 = sample_level(tex, smp, face, d1, s, t, linear, border)
-    tau2 = sample_level(tex, smp, face, d2, s, t, linear, border)
+    tau1 = sample_level(tex, smp, face, d1, s, t, linear, border, offset)
+    tau2 = sample_level(tex, smp, face, d2, s, t, linear, border, offset)
     f = frac[:, None]
     return np.where(d1[:, None] == d2[:, None], tau1, (F32(1) - f) * tau1 + f * tau2).astype(F32)
 
@@ -95,8 +97,9 @@ def face_and_st(tex, coords):
     return np.zeros(len(coords), np.int64), coords[:, 0], coords[:, 1]
 
 
-def sample(tex, smp, coords, lod_value=None, dpdx=None, dpdy=None, bias=None):
-    """Full lookup: coords (n, 2|3) float32; lod_value (n,) or dpdx, dpdy (n, 2|3); bias (n,).
+def sample(tex, smp, coords, lod_value=None, dpdx=None, dpdy=None, bias=None, offset=(0, 0)):
+    """Full lookup: coords (n, 2|3) float32; lod_value (n,) or dpdx, dpdy (n, 2|3); bias (n,);
+    ``offset`` the texel offset (du, dv) (2D only).
 
     Exactly one of ``lod_value`` (textureLod) or the derivative pair (texture in a fragment
     stage, textureGrad) is given. Returns (n, 4) float32.
@@ -107,7 +110,7 @@ def sample(tex, smp, coords, lod_value=None, dpdx=None, dpdy=None, bias=None):
     face, s, t = face_and_st(tex, coords)
     if lod_value is not None:
         lam = lod.final_lambda(lod_value, smp, bias)
-        return _filtered(tex, smp, face, s, t, lam, border)
+        return _filtered(tex, smp, face, s, t, lam, border, offset)
     if tex.faces == 6:
         (dsdx, dtdx), (dsdy, dtdy) = (cube_faces.face_derivatives(coords, d, face) for d in (dpdx, dpdy))
     else:
@@ -123,6 +126,6 @@ def sample(tex, smp, coords, lod_value=None, dpdx=None, dpdy=None, bias=None):
         one_tap = (taps == 1)
         with np.errstate(all="ignore"):
             sk, tk = np.where(one_tap, s, s + off * ds), np.where(one_tap, t, t + off * dt)
-        tau = _filtered(tex, smp, face, sk, tk, lam, border)
+        tau = _filtered(tex, smp, face, sk, tk, lam, border, offset)
         total = np.where(use[:, None], total + tau, total)
     return (total / taps[:, None]).astype(F32)

@@ -41,8 +41,10 @@ from .sampler import MAX_TEXTURE_LOD_BIAS
 #: Inlined into the caller (numba IR): the functions that read the texture arrays.
 _inline = numba.njit(cache=True, nogil=True, fastmath=False, inline="always")
 
-# indices into the packed integer / float sampler state
-I_MIN, I_MAG, I_WS, I_WT, I_BASE, I_Q, I_ANISO, I_APPROX, I_SEAMLESS, I_CUBE, I_NLEVELS = range(11)
+# indices into the packed integer / float sampler state; I_DU, I_DV: the texel offset of
+# textureOffset & co. (0 in a bound sampler's state, see :func:`with_offset`)
+(I_MIN, I_MAG, I_WS, I_WT, I_BASE, I_Q, I_ANISO, I_APPROX, I_SEAMLESS, I_CUBE, I_NLEVELS,
+ I_DU, I_DV) = range(13)
 F_MINLOD, F_MAXLOD, F_BIAS, F_C, F_BORDER = range(5)
 
 
@@ -50,17 +52,24 @@ def pack(tex, smp, q: int):
     """(int64 state, float32 state) arrays for the kernels."""
     ints = np.array([smp.min_filter, smp.mag_filter, smp.wrap_s, smp.wrap_t, smp.base_level, q,
                      int(smp.max_anisotropy), smp.approximate_lod, smp.seamless, tex.faces == 6,
-                     tex.n_levels], np.int64)
+                     tex.n_levels, 0, 0], np.int64)
     border = tex.format.decode_border(smp.border_color)
     floats = np.array([smp.min_lod, smp.max_lod, smp.lod_bias, smp.mag_threshold, *border], np.float32)
     return ints, floats
 
 
+def with_offset(ints, offset):
+    """A copy of the packed int state whose lookups add the texel offset (du, dv) to u, v."""
+    out = np.array(ints, np.int64)
+    out[I_DU], out[I_DV] = offset
+    return out
+
+
 @njit
 def _state(ints, fs):
-    """The packed sampler state as (11 int64, 8 float32) tuples, indexed like the arrays."""
+    """The packed sampler state as (13 int64, 8 float32) tuples, indexed like the arrays."""
     return ((ints[0], ints[1], ints[2], ints[3], ints[4], ints[5], ints[6], ints[7], ints[8],
-             ints[9], ints[10]), (fs[0], fs[1], fs[2], fs[3], fs[4], fs[5], fs[6], fs[7]))
+             ints[9], ints[10], ints[11], ints[12]), (fs[0], fs[1], fs[2], fs[3], fs[4], fs[5], fs[6], fs[7]))
 
 
 @njit
@@ -181,12 +190,15 @@ def _seamless_tap(data, offsets, ints, fs, face, level, i, j, w):
 
 
 @njit
-def _texel_space(x, size):
+def _texel_space(x, size, offset):
+    """filter_reference._texel_space: x * size (NaN x reads as 0), clamped to +-2**30, plus
+    the texel offset."""
     if x != x:
         x = np.float32(0)
     u = x * np.float32(size)
     lim = np.float32(2.0 ** 30)
-    return min(max(u, -lim), lim)
+    u = min(max(u, -lim), lim)
+    return u + np.float32(offset) if offset != 0 else u
 
 
 @njit
@@ -213,7 +225,8 @@ def _sample_level(data, offsets, sizes, ints, fs, face, level, s, t, linear):
     one = np.float32(1)
     w, h = sizes[level, 0], sizes[level, 1]
     seamless = ints[I_CUBE] == 1 and ints[I_SEAMLESS] == 1
-    i0, j0, a, b, taps = _level_plan(_texel_space(s, w), _texel_space(t, h), linear, seamless, w, h)
+    i0, j0, a, b, taps = _level_plan(_texel_space(s, w, ints[I_DU]), _texel_space(t, h, ints[I_DV]),
+                                     linear, seamless, w, h)
     w00, w10, w01, w11 = (one - a) * (one - b), a * (one - b), (one - a) * b, a * b
     # a seamless tap folds only off the face: a footprint inside it is a plain 2D one
     inside = 0 <= i0 and i0 + taps // 4 < w and 0 <= j0 and j0 + taps // 4 < h
@@ -645,7 +658,8 @@ def _kernel_cube_grad_fast(data, offsets, sizes, ints, fs, c, lods, g, bias, out
 def fast_cube_grad_applies(ints) -> bool:
     """Whether this sampler state is one :func:`cube_grad_fast` handles."""
     return (ints[I_CUBE] == 1 and ints[I_SEAMLESS] == 1 and ints[I_APPROX] == 0
-            and ints[I_MAG] == LINEAR and ints[I_MIN] in (LINEAR, LINEAR_MIPMAP_LINEAR))
+            and ints[I_MAG] == LINEAR and ints[I_MIN] in (LINEAR, LINEAR_MIPMAP_LINEAR)
+            and ints[I_DU] == 0 and ints[I_DV] == 0)
 
 
 #: Lookups per serial run of :func:`_kernel_2d_grad_fast` (its prange goes over runs).
@@ -670,7 +684,8 @@ def fast_2d_grad_applies(ints) -> bool:
     """Whether this sampler state is one :func:`tex2d_grad_fast` handles."""
     return (ints[I_CUBE] == 0 and ints[I_APPROX] == 0
             and ints[I_WS] in (REPEAT, CLAMP_TO_EDGE) and ints[I_WT] in (REPEAT, CLAMP_TO_EDGE)
-            and ints[I_MAG] == LINEAR and ints[I_MIN] in (LINEAR, LINEAR_MIPMAP_LINEAR))
+            and ints[I_MAG] == LINEAR and ints[I_MIN] in (LINEAR, LINEAR_MIPMAP_LINEAR)
+            and ints[I_DU] == 0 and ints[I_DV] == 0)
 
 
 def sample_kernel(data, offsets, sizes, ints, fs, coords, lods, grads, bias, out):

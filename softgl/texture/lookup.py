@@ -51,7 +51,7 @@ def _per_element(name: str, value, shape) -> np.ndarray:
     return np.ascontiguousarray(b, np.float32).reshape(-1)
 
 
-def _run(s, P, lod=None, dpdx=None, dpdy=None, bias=None) -> np.ndarray:
+def _run(s, P, lod=None, dpdx=None, dpdy=None, bias=None, offset=(0, 0)) -> np.ndarray:
     batch = P.shape[:-1]
     coords = np.ascontiguousarray(P.reshape(-1, P.shape[-1]))
     n = len(coords)
@@ -61,15 +61,24 @@ def _run(s, P, lod=None, dpdx=None, dpdy=None, bias=None) -> np.ndarray:
             for d in (dpdx, dpdy)]
     s.lookups += n
     if current_backend() == "numpy":
-        out = filter_reference.sample(s.texture, s.sampler, coords, lod, flat[0], flat[1], bias)
+        out = filter_reference.sample(s.texture, s.sampler, coords, lod, flat[0], flat[1], bias, offset)
     else:
         out = np.empty((n, 4), np.float32)
         grads = _EMPTY_GRADS if lod is not None else np.ascontiguousarray(np.concatenate(flat, axis=1))
         lods = lod if lod is not None else np.zeros(0, np.float32)
         ints, floats = s.state
+        ints = kernels.with_offset(ints, offset) if any(offset) else ints
         kernels.sample_kernel(s.texture.data, s.texture.offsets, s.texture.sizes, ints, floats,
                               coords, lods, grads, bias, out)
     return out.reshape(batch + (4,))
+
+
+def texel_offset(name: str, s, offset) -> tuple[int, int]:
+    """The checked texel offset (du, dv) of ``name`` (a *Offset function) on sampler ``s``."""
+    if not isinstance(s, sampler2D):
+        raise TypeError(f"s: {name} takes a sampler2D (GLSL has no cube map offsets), got "
+                        f"{type(s).__name__}")
+    return tuple(int(o) for o in _offset(offset))
 
 
 @traceable
@@ -78,10 +87,37 @@ def texture(s, P, bias=None) -> np.ndarray:
     (GL 4.6 §8.14.1), one per quad (dFdxCoarse / dFdyCoarse, as llvmpipe's per-quad LOD,
     whatever the draw's derivative precision), level-of-detail 0 elsewhere (as in a
     vertex shader)."""
-    P = _coords("P", s, P)
+    return _implicit(s, _coords("P", s, P), bias, (0, 0))
+
+
+def _implicit(s, P, bias, offset):
+    """texture() / textureOffset() of checked coordinates: the implicit LOD of a fragment stage."""
     if in_fragment_stage():
-        return _run(s, P, dpdx=dFdxCoarse(P), dpdy=dFdyCoarse(P), bias=bias)
-    return _run(s, P, lod=0.0, bias=bias)
+        return _run(s, P, dpdx=dFdxCoarse(P), dpdy=dFdyCoarse(P), bias=bias, offset=offset)
+    return _run(s, P, lod=0.0, bias=bias, offset=offset)
+
+
+@traceable
+def textureOffset(s, P, offset, bias=None) -> np.ndarray:  # noqa: N802
+    """GLSL textureOffset(sampler2D, P, ivec2 offset [, bias]): texture() with (du, dv) =
+    offset added to u, v at every level (GL 4.6 §8.14.2); lambda is texture()'s."""
+    offset = texel_offset("textureOffset", s, offset)
+    return _implicit(s, _coords("P", s, P), bias, offset)
+
+
+@traceable
+def textureLodOffset(s, P, lod, offset) -> np.ndarray:  # noqa: N802
+    """GLSL textureLodOffset(sampler2D, P, lod, ivec2 offset): textureLod with a texel offset."""
+    offset = texel_offset("textureLodOffset", s, offset)
+    return _run(s, _coords("P", s, P), lod=lod, offset=offset)
+
+
+@traceable
+def textureGradOffset(s, P, dPdx, dPdy, offset) -> np.ndarray:  # noqa: N802
+    """GLSL textureGradOffset(sampler2D, P, dPdx, dPdy, ivec2 offset): textureGrad with a texel offset."""
+    offset = texel_offset("textureGradOffset", s, offset)
+    P, dx, dy = _grad_args(s, P, dPdx, dPdy)
+    return _run(s, P, dpdx=dx, dpdy=dy, offset=offset)
 
 
 @traceable
@@ -93,6 +129,11 @@ def textureLod(s, P, lod) -> np.ndarray:  # noqa: N802  (GLSL's name)
 @traceable
 def textureGrad(s, P, dPdx, dPdy) -> np.ndarray:  # noqa: N802
     """GLSL textureGrad(): explicit derivatives of P; on a cube, of the direction (quotient rule)."""
+    P, dx, dy = _grad_args(s, P, dPdx, dPdy)
+    return _run(s, P, dpdx=dx, dpdy=dy)
+
+
+def _grad_args(s, P, dPdx, dPdy):
     P = _coords("P", s, P)
     grads = [_coords(name, s, d) for name, d in (("dPdx", dPdx), ("dPdy", dPdy))]
     for name, g in zip(("dPdx", "dPdy"), grads):
@@ -100,7 +141,50 @@ def textureGrad(s, P, dPdx, dPdy) -> np.ndarray:  # noqa: N802
             np.broadcast_shapes(g.shape, P.shape)
         except ValueError:
             raise ValueError(f"{name}: shape {g.shape} does not broadcast against P {P.shape}") from None
-    return _run(s, P, dpdx=grads[0], dpdy=grads[1])
+    return P, grads[0], grads[1]
+
+
+def _projected(s, P) -> np.ndarray:
+    """textureProj's coordinates (GLSL 4.60 §8.9.2): P.xy / P.z for a vec3 P, P.xy / P.w for
+    a vec4 (whose z is ignored), on a sampler2D."""
+    if not isinstance(s, sampler2D):
+        raise TypeError(f"s: the textureProj functions take a sampler2D, got {type(s).__name__}")
+    a = np.asarray(P)
+    if a.dtype.kind != "f":
+        raise TypeError(f"P: texture coordinates must be floating point, got {a.dtype}")
+    if a.ndim == 0 or a.shape[-1] not in (3, 4):
+        raise ValueError(f"P: expected shape (..., 3) or (..., 4) for textureProj, got "
+                         f"{'a scalar' if a.ndim == 0 else a.shape}")
+    a = a.astype(np.float32, copy=False)
+    with np.errstate(all="ignore"):
+        return a[..., :2] / a[..., -1:]
+
+
+@traceable
+def textureProj(s, P, bias=None) -> np.ndarray:  # noqa: N802
+    """GLSL textureProj(sampler2D, vec3 | vec4 P [, bias]): texture() at the projected
+    coordinates (:func:`_projected`); the implicit LOD is that of the projected coordinates."""
+    return texture(s, _projected(s, P), bias)
+
+
+@traceable
+def textureProjLod(s, P, lod) -> np.ndarray:  # noqa: N802
+    """GLSL textureProjLod(sampler2D, vec3 | vec4 P, lod): textureLod at the projected coordinates."""
+    return textureLod(s, _projected(s, P), lod)
+
+
+@traceable
+def textureProjGrad(s, P, dPdx, dPdy) -> np.ndarray:  # noqa: N802
+    """GLSL textureProjGrad(sampler2D, vec3 | vec4 P, vec2 dPdx, vec2 dPdy): textureGrad at the
+    projected coordinates; dPdx, dPdy are derivatives of the projected coordinates (§8.9.2)."""
+    return textureGrad(s, _projected(s, P), dPdx, dPdy)
+
+
+def textureQueryLevels(s) -> int:  # noqa: N802
+    """GLSL textureQueryLevels() (§8.9.1): the levels a lookup can reach, q - level_base + 1
+    with q = min(last level held, max_level) (GL 4.6 §8.14.3); llvmpipe returns the same."""
+    _check_sampler(s)
+    return int(s.last_level - s.sampler.base_level + 1)
 
 
 def _level(s, lod) -> int:
@@ -112,11 +196,39 @@ def _level(s, lod) -> int:
     return d
 
 
+#: GL 4.6 Table 23.53: MIN_PROGRAM_TEXEL_OFFSET, MAX_PROGRAM_TEXEL_OFFSET (llvmpipe's too)
+MIN_TEXEL_OFFSET, MAX_TEXEL_OFFSET = -8, 7
+
+
+def _offset(offset) -> np.ndarray:
+    """A texel offset: two integers in [MIN_TEXEL_OFFSET, MAX_TEXEL_OFFSET] (GLSL requires a
+    constant expression; GL 4.6 §8.14.2), as int64 (2,)."""
+    a = np.asarray(offset)
+    if a.dtype.kind not in "iu":
+        raise TypeError(f"offset: expected two integers (an ivec2), got dtype {a.dtype}")
+    if a.shape != (2,):
+        raise ValueError(f"offset: expected shape (2,) (one constant ivec2), got {a.shape}")
+    if ((a < MIN_TEXEL_OFFSET) | (a > MAX_TEXEL_OFFSET)).any():
+        raise ValueError(f"offset: components must lie in [{MIN_TEXEL_OFFSET}, {MAX_TEXEL_OFFSET}], "
+                         f"got {a.tolist()}")
+    return a.astype(np.int64)
+
+
 def texelFetch(s, ij, lod) -> np.ndarray:  # noqa: N802
     """GLSL texelFetch(sampler2D, ivec2, int) (§8.9.8 / GL 4.6 §11.1.3.2): texel ij of level
     base + lod, unfiltered; texels outside the level read (0, 0, 0, 0)."""
+    return _fetch(s, "texelFetch", ij, lod, np.zeros(2, np.int64))
+
+
+def texelFetchOffset(s, ij, lod, offset) -> np.ndarray:  # noqa: N802
+    """GLSL texelFetchOffset(sampler2D, ivec2, int, ivec2 offset): texelFetch of ij + offset
+    (§8.9.8), offset in [-8, 7] per component."""
+    return _fetch(s, "texelFetchOffset", ij, lod, _offset(offset))
+
+
+def _fetch(s, name, ij, lod, offset) -> np.ndarray:
     if not isinstance(s, sampler2D):
-        raise TypeError(f"s: texelFetch takes a sampler2D, got {type(s).__name__}")
+        raise TypeError(f"s: {name} takes a sampler2D, got {type(s).__name__}")
     a = np.asarray(ij)
     if a.dtype.kind not in "iu":
         raise TypeError(f"ij: expected integer texel coordinates, got dtype {a.dtype}")
@@ -124,7 +236,7 @@ def texelFetch(s, ij, lod) -> np.ndarray:  # noqa: N802
         raise ValueError(f"ij: expected shape (..., 2), got {a.shape}")
     d = _level(s, lod)
     w, h = s.texture.sizes[d]
-    i, j = a[..., 0].astype(np.int64), a[..., 1].astype(np.int64)
+    i, j = a[..., 0].astype(np.int64) + offset[0], a[..., 1].astype(np.int64) + offset[1]
     inside = (i >= 0) & (i < w) & (j >= 0) & (j < h)
     rows = s.texture.offsets[d] + np.where(inside, j * w + i, 0)
     s.lookups += inside.size

@@ -9,7 +9,7 @@ and fwidth by 60, in 44% of the outputs. softgl's *Coarse functions follow §8.1
 value per quad, from its bottom row / left column); llvmpipe's do not, so they are checked
 against the definition. texture()'s implicit LOD stays per quad, as llvmpipe's: with
 approximate_lod the lambda of a non-affine mapping is within 4.8e-7 of llvmpipe's at
-every pixel (0.043 with the exact log2).
+every pixel (0.043 with the exact log2), for texture(), textureOffset() and textureProj().
 """
 import numpy as np
 import pytest
@@ -126,31 +126,71 @@ def test_second_derivatives_are_the_same_on_both_paths(compile):
     np.testing.assert_array_equal(_softgl(fn, compile)[..., 0], dxy)
 
 
+LOOKUPS = {  # softgl lookup of uv (k, 2), its GLSL twin of vec2 uv
+    "texture": (lambda s, uv: sg.texture(s, uv), "texture(tex, uv)"),
+    "textureOffset": (lambda s, uv: sg.textureOffset(s, uv, np.array([2, -3])),
+                      "textureOffset(tex, uv, ivec2(2, -3))"),
+    "textureProj": (lambda s, uv: sg.textureProj(s, sg.vec4(uv * 2.0, 0.0, 2.0)),
+                    "textureProj(tex, vec4(uv * 2.0, 0.0, 2.0))"),
+    "textureLodOffset": (lambda s, uv: sg.textureLodOffset(s, uv, 0.0, np.array([-1, 4])),
+                         "textureLodOffset(tex, uv, 0.0, ivec2(-1, 4))"),
+    "textureGradOffset": (lambda s, uv: sg.textureGradOffset(s, uv, uv * 0.25, sg.vec2(uv[:, 1:2], 0.0) * 0.5,
+                                                             np.array([5, -8])),
+                          "textureGradOffset(tex, uv, uv * 0.25, vec2(uv.y, 0.0) * 0.5, ivec2(5, -8))"),
+    "textureProjLod": (lambda s, uv: sg.textureProjLod(s, sg.vec3(uv * 4.0, 4.0), 0.0),
+                       "textureProjLod(tex, vec3(uv * 4.0, 4.0), 0.0)"),
+}
+IMPLICIT = ("texture", "textureOffset", "textureProj")
+
+
 @pytest.mark.parametrize("compile", [False, True], ids=["eager", "compiled"])
-def test_implicit_lod_is_per_quad_as_on_llvmpipe(gl, compile):
-    """Every level of the texture holds its index: texture() returns lambda, per quad."""
+@pytest.mark.parametrize("lookup", sorted(LOOKUPS))
+def test_implicit_lod_is_per_quad_as_on_llvmpipe(gl, lookup, compile):
+    """Every level of the texture holds its index: the lookup returns lambda (per quad for
+    the implicit LOD)."""
+    fn, glsl = LOOKUPS[lookup]
     levels = [np.full((64 >> d, 64 >> d, 4), d, np.float32) for d in range(7)]
     smp = sg.Sampler(min_filter="linear_mipmap_linear", approximate_lod=True)
     tex = gl_oracle.texture_2d(gl, levels)
     tex.use(0)
     apply_sampler_state(GL_TEXTURE_2D, smp)
-    uv = "vec2(p, c.y * c.y) / 400.0"
-    theirs = _llvmpipe(gl, f"texture(tex, {uv})", tex)[..., 0]
+    theirs = _llvmpipe(gl, glsl.replace("uv", "(vec2(p, c.y * c.y) / 400.0)"), tex)[..., 0]
     tex.release()
-    ours = _softgl_uv(sg.sampler2D(sg.Texture2D(levels), smp), compile)[..., 0]
-    lam = ours.reshape(H // 2, 2, W // 2, 2)
-    assert np.abs(lam - lam[:, :1, :, :1]).max() < 1e-6         # one lambda per quad (bilinear rounding)
+    ours = _softgl_lookup(fn, sg.sampler2D(sg.Texture2D(levels), smp), compile)[..., 0]
+    if lookup in IMPLICIT:
+        lam = ours.reshape(H // 2, 2, W // 2, 2)
+        assert np.abs(lam - lam[:, :1, :, :1]).max() < 1e-6     # one lambda per quad (bilinear rounding)
     assert np.abs(ours - theirs).max() <= 1e-3
 
 
-def _softgl_uv(s, compile):
+@pytest.mark.parametrize("compile", [False, True], ids=["eager", "compiled"])
+@pytest.mark.parametrize("lookup", sorted(LOOKUPS))
+def test_offset_and_projection_in_a_draw_match_llvmpipe(gl, lookup, compile):
+    """Magnified NEAREST lookups of a random texture (u never on a texel edge): exact."""
+    fn, glsl = LOOKUPS[lookup]
+    image = np.random.default_rng(4).random((8, 8, 4)).astype(np.float32)
+    smp = sg.Sampler(min_filter="nearest", mag_filter="nearest")
+    tex = gl_oracle.texture_2d(gl, [image])
+    tex.use(0)
+    apply_sampler_state(GL_TEXTURE_2D, smp)
+    theirs = _llvmpipe(gl, glsl.replace("uv", "(c / 32.0)"), tex)
+    tex.release()
+    ours = _softgl_lookup(fn, sg.sampler2D(sg.Texture2D(image), smp), compile, magnified=True)
+    np.testing.assert_array_equal(ours, theirs)
+
+
+def _softgl_lookup(fn, s, compile, magnified=False):
+    """The draw of ``fn(u.tex, uv)`` with uv = (x^2 y, y^2) / 400 of gl_FragCoord, or with
+    ``magnified`` uv = (x, y) / 32."""
     def vs(v, u):
         return {"gl_Position": v.a_pos}
 
     def fs(f, u):
         c = f.gl_FragCoord
+        if magnified:
+            return fn(u.tex, c[:, :2] / 32.0)
         p = c[:, 0:1] * c[:, 0:1] * c[:, 1:2]
-        return sg.texture(u.tex, sg.vec2(p, c[:, 1:2] * c[:, 1:2]) / 400.0)
+        return fn(u.tex, sg.vec2(p, c[:, 1:2] * c[:, 1:2]) / 400.0)
     fb = sg.Framebuffer(W, H)
     sg.draw(fb, sg.Program(vertex=vs, fragment=fs, compile=compile), {"a_pos": POS}, indices=QUAD,
             uniforms={"tex": s}, depth_test=False)
