@@ -359,29 +359,44 @@ def _broadcast(x, n):
     return np.broadcast_to(x, (n,) + x.shape[1:]) if x.shape[0] != n else x
 
 
-def texture(m, lanes, function, sampler, coords, *extra):
-    """``function(sampler, coords, extra...)`` where mask ``m`` holds, (N, 4) float32.
+def texture(m, lanes, function, sampler, coords, extra=(), offset=None, bias=None):
+    """``function(sampler, coords, *extra, offset=, bias=)`` where mask ``m`` holds, (N, 4).
 
     Implicit-LOD lookups under a partial mask take their derivatives over the whole quad
     arrays first, then sample the active invocations alone (as ``texture()`` would there).
     """
-    fn = getattr(_lookup, "texture" if function == "texture_bias" else function)
-    if _traced(m, coords, *extra):
-        if m is True or function != "texture":
-            return fn(sampler, coords, *extra)
+    fn = getattr(_lookup, function)
+    fixed = {k: v for k, v in (("offset", offset),) if v is not None}
+    if function.startswith("texelFetch"):       # the level is one int for the whole call
+        levels = np.unique(np.asarray(extra[0]))
+        if _traced(extra[0]) or levels.size != 1:
+            raise Unsupported("texelFetch with a level that differs per invocation")
+        extra = (int(levels[0]),)
+        if _traced(m, coords):
+            return fn(sampler, coords, *extra, **fixed)
+    if _traced(m, coords, bias, *extra):
+        if bias is not None:
+            fixed["bias"] = bias
+        if m is True or function != "texture" or fixed:
+            return fn(sampler, coords, *extra, **fixed)
         return texture_where(sampler, coords, m[..., 0])
     coords = _broadcast(coords, lanes)
-    extra = [_broadcast(e, lanes) for e in extra]
+    extra = [e if isinstance(e, int) else _broadcast(e, lanes) for e in extra]
+    bias = None if bias is None else _broadcast(bias, lanes)
     if m is True:
-        return fn(sampler, coords, *extra)
+        return fn(sampler, coords, *extra, **fixed, **({} if bias is None else {"bias": bias}))
     out = np.zeros((lanes, 4), np.float32)
     idx = np.flatnonzero(_broadcast(m, lanes)) if m is not False else np.zeros(0, int)
     if idx.size == 0:
         return out
-    if function == "texture" and not extra and _glsl.in_fragment_stage():
-        return texture_where(sampler, coords, _broadcast(m, lanes))
-    else:
-        out[idx] = fn(sampler, coords[idx], *[e[idx] for e in extra])
+    if function in ("texture", "textureOffset") and _glsl.in_fragment_stage():
+        if function == "texture" and bias is None:
+            return texture_where(sampler, coords, _broadcast(m, lanes))
+        full = fn(sampler, coords, **fixed, **({} if bias is None else {"bias": bias}))
+        return merge(m, full, out)             # an implicit LOD needs the whole quads
+    if bias is not None:
+        fixed["bias"] = bias[idx]
+    out[idx] = fn(sampler, coords[idx], *[e if isinstance(e, int) else e[idx] for e in extra], **fixed)
     return out
 
 
@@ -389,6 +404,11 @@ def texture_size(sampler, lod):
     """textureSize(sampler, lod) as a uniform ivec2 (1, 2) (§8.9.1)."""
     lod = int(np.asarray(lod).reshape(-1)[0])
     return np.asarray(_lookup.textureSize(sampler, lod), np.int32).reshape(1, -1)[:, :2]
+
+
+def texture_levels(sampler):
+    """textureQueryLevels(sampler) as a uniform int (1, 1) (§8.9.1)."""
+    return np.array([[_lookup.textureQueryLevels(sampler)]], np.int32)
 
 
 def derivative(function, x, lanes):

@@ -28,14 +28,18 @@ class Unsupported(GLSLError):
     """Valid GLSL that uses a feature softgl does not implement (named in the message)."""
 
 
-#: GLSL texture functions -> (softgl lookup, projective) (§8.9; compatibility names §8.9.4).
+#: GLSL texture functions -> (softgl lookup, projective, has a constant offset) (§8.9;
+#: compatibility names §8.9.4). Projective lookups divide here, then look up as usual.
 _TEXTURE = {
-    "texture": ("texture", False), "texture2D": ("texture", False),
-    "textureCube": ("texture", False), "textureLod": ("textureLod", False),
-    "texture2DLod": ("textureLod", False), "textureCubeLod": ("textureLod", False),
-    "textureGrad": ("textureGrad", False), "textureProj": ("texture", True),
-    "texture2DProj": ("texture", True), "texture2DProjLod": ("textureLod", True),
-    "texelFetch": ("texelFetch", False),
+    "texture": ("texture", False, False), "texture2D": ("texture", False, False),
+    "textureCube": ("texture", False, False), "textureLod": ("textureLod", False, False),
+    "texture2DLod": ("textureLod", False, False), "textureCubeLod": ("textureLod", False, False),
+    "textureGrad": ("textureGrad", False, False), "textureProj": ("texture", True, False),
+    "texture2DProj": ("texture", True, False), "texture2DProjLod": ("textureLod", True, False),
+    "textureProjLod": ("textureLod", True, False), "textureProjGrad": ("textureGrad", True, False),
+    "texelFetch": ("texelFetch", False, False), "texelFetchOffset": ("texelFetchOffset", False, True),
+    "textureOffset": ("textureOffset", False, True), "textureLodOffset": ("textureLodOffset", False, True),
+    "textureGradOffset": ("textureGradOffset", False, True),
 }
 _DERIVATIVES = {"dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse", "dFdyCoarse",
                 "fwidthFine", "fwidthCoarse"}
@@ -1053,7 +1057,7 @@ class Translator:
     def call_builtin(self, e, args):
         name = e.callee
         types = [t for _, t in args]
-        if name in _TEXTURE or name == "textureSize":
+        if name in _TEXTURE or name in ("textureSize", "textureQueryLevels"):
             return self.call_texture(e, args)
         sig = self.overload(e, BUILTINS[name], types, repr)
         codes = [self.coerce(c, t, p, a, "argument") if not o else c
@@ -1108,15 +1112,24 @@ class Translator:
         codes = [self.coerce(c, t, p, a, "argument") for (c, t), p, a in zip(args, sig.params, e.args)]
         if name == "textureSize":
             return f"_rt.texture_size({codes[0]}, {codes[1]})", sig.ret
-        lookup, projective = _TEXTURE[name]
-        coords = codes[1]
+        if name == "textureQueryLevels":
+            return f"_rt.texture_levels({codes[0]})", sig.ret
+        lookup, projective, offset = _TEXTURE[name]
+        coords, extra, keywords = codes[1], codes[2:], ""
         if projective:
             w = 2 if sig.params[1].shape == (3,) else 3
             coords = f"({coords}[:, 0:2] / {coords}[:, {w}:{w + 1}])"
-        extra = codes[2:]
-        if lookup == "texture" and extra:
-            lookup = "texture_bias"
-        return f"_rt.texture({self.mask}, G._n, {lookup!r}, {codes[0]}, {coords}, {', '.join(extra)})", sig.ret
+        if offset:                          # a constant expression (§8.9.2): a Python tuple
+            k = sig.params.index(GType("int", (2,)), 2)
+            value = [self.fold(c) for c in getattr(e.args[k], "args", [])]
+            if len(value) != 2 or any(not isinstance(v, int) for v in value):
+                self.error(f"the offset of {name}() must be a constant ivec2 expression", e.args[k])
+            keywords += f", offset={tuple(value)}"
+            extra = extra[:k - 2] + extra[k - 1:]
+        if lookup in ("texture", "textureOffset") and extra:
+            keywords += f", bias={extra.pop()}"
+        return (f"_rt.texture({self.mask}, G._n, {lookup!r}, {codes[0]}, {coords}, "
+                f"({''.join(x + ', ' for x in extra)}){keywords})"), sig.ret
 
     def construct(self, e):
         t = self.resolve(e.callee)

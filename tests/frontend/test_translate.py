@@ -93,3 +93,19 @@ def test_untaken_branches_do_no_lookups():
                                          ("float(ivec2(vec2(1.5, -1.5)).y)", -1.0)])
 def test_conversions_and_constructors(expr, value):
     assert (red(f"  color = vec4({expr});") == value).all()
+
+
+def test_texture_functions_with_offsets_projection_and_levels():
+    import softgl as sg
+    img = np.arange(8 * 8 * 4, dtype=np.float32).reshape(8, 8, 4) / 256
+    s = sg.sampler2D(sg.Texture2D(img, mipmaps=True),
+                     sg.Sampler(min_filter=sg.NEAREST_MIPMAP_NEAREST, mag_filter=sg.NEAREST))
+    body = ("  vec4 a = textureLodOffset(t, uv, 0.0, ivec2(1, -1));\n"
+            "  vec4 b = textureProjLod(t, vec3(uv * 2.0, 2.0), 0.0);\n"
+            "  vec4 c = texelFetchOffset(t, ivec2(2, 3), 0, ivec2(1, 1));\n"
+            "  color = vec4(a.r, b.r, c.r, float(textureQueryLevels(t)));")
+    out = shade(fragment(body, "uniform sampler2D t;"), {"t": s}, size=8)
+    direct = sg.textureLodOffset(s, np.float32([[0.5 / 8 * 5, 0.5 / 8 * 3]]), 0.0, (1, -1))
+    assert out[1, 2, 0] == direct[0, 0]                     # pixel (2, 1): uv = (5/16, 3/16)
+    assert out[1, 2, 1] == img[1, 2, 0]
+    assert (out[..., 2] == img[4, 3, 0]).all() and (out[..., 3] == 4).all()
