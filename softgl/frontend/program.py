@@ -68,7 +68,7 @@ def compile_stage(source, kind: str) -> Stage:
     except GLSLError as err:
         raise type(err)(err.message, err.line, err.column, kind) from None
     main = namespace[tr.functions["main"][0].py]
-    types = {n: t for n, (t, _) in BV.stage_variables(kind).items()}
+    types = {n: tr.scopes.lookup(n).type for n in BV.stage_variables(kind)}    # as redeclared
     return Stage(kind, python, main, namespace["_init"], tr.globals, tr.builtins_used,
                  tr.discards, version, types)
 
@@ -200,6 +200,21 @@ class GLSLProgram:
         self.vertex = compile_stage(vertex, "vertex")
         self.fragment = compile_stage(fragment, "fragment")
         self.varyings = self._link()
+        self.uniform_defaults = self._uniform_initializers()
+
+    def _uniform_initializers(self) -> dict:
+        """Initial values of uniforms with initializers (GLSL 1.20 §4.3.5): one uniform
+        per program, so a value given in either stage's declaration holds in both."""
+        out = {}
+        for stage in (self.vertex, self.fragment):
+            G = SimpleNamespace(_n=1, _discard=False, _given=set())
+            for name, var in stage.variables.items():
+                setattr(G, name, _zero(var.type))
+            _set_uniforms(G, stage, {})
+            stage.init(G)
+            out.update({n: getattr(G, n) for n, v in stage.variables.items()
+                        if v.storage == "uniform" and v.has_initializer})
+        return out
 
     def _link(self) -> dict:
         """Fragment input -> (vertex output name, type, interpolation)."""
@@ -240,6 +255,10 @@ class GLSLProgram:
             if name not in BV.UNIFORMS:
                 setattr(G, name, _zero(stage.types[name]))
         _set_uniforms(G, stage, uniforms)
+        for name, value in self.uniform_defaults.items():
+            if name not in G._given and name in stage.variables:
+                setattr(G, name, value)
+                G._given.add(name)
         return G
 
     def run_vertex(self, v, u) -> dict:
@@ -277,7 +296,9 @@ class GLSLProgram:
 
     @staticmethod
     def _varying(value, n, t):
-        return np.broadcast_to(np.asarray(value), (n,) + t.value_shape).astype(np.float32)
+        """A vertex output packed as float32; ints travel as their bits (they are flat)."""
+        value = np.broadcast_to(np.asarray(value), (n,) + t.value_shape)
+        return value.astype(t.dtype).view(np.float32) if t.base in ("int", "uint") else value.astype(np.float32)
 
     def run_fragment(self, f, u):
         """The fragment stage over ``f``'s fragments; also traced by softgl.compile, where
@@ -290,7 +311,9 @@ class GLSLProgram:
         for name, (src, t, _) in self.varyings.items():
             value = getattr(f, src)
             if not traced:
-                value = np.asarray(value).reshape((n,) + t.value_shape)
+                value = np.asarray(value, np.float32).reshape((n,) + t.value_shape)
+                if t.base in ("int", "uint"):
+                    value = value.view(t.dtype)
             setattr(G, name, convert(value, t.dtype))
         G.gl_FragCoord = f.gl_FragCoord if traced else np.asarray(f.gl_FragCoord, np.float32)
         G.gl_FrontFacing = f.gl_FrontFacing[..., None] if traced else np.asarray(f.gl_FrontFacing).reshape(n, 1)

@@ -19,6 +19,7 @@ class Variable:
     mask_scope: int
     const: object = None
     interpolation: str = "smooth"
+    has_initializer: bool = False      # a uniform declared with an initial value
 
 
 @dataclass

@@ -299,6 +299,8 @@ class Translator:
                 var = self.scopes.lookup(dec.name)      # a redeclaration of a built-in
                 if var is None:
                     self.error(f"identifier '{dec.name}' is reserved (names starting with 'gl_')", dec)
+                if t.dims and t.dims[0] is not None and var.type.dims and t.element == var.type.element:
+                    var.type = t                        # e.g. out float gl_ClipDistance[3];
                 continue
             if t.is_sampler and storage != "uniform":
                 self.error(f"sampler '{dec.name}' must be a uniform", dec)
@@ -323,7 +325,7 @@ class Translator:
                 self.init_lines.extend(self.lines)
                 self.lines, self.depth = lines, saved_depth
                 if storage == "uniform":
-                    var.init = True
+                    var.has_initializer = True
             elif storage == "global":
                 self.init_lines.append(f"G.{dec.name} = {self.zero(t)}")
 
@@ -619,7 +621,8 @@ class Translator:
                 if isinstance(c, A.Case):
                     hit = f"({sel_var} == {int(self.fold(c.value))})" if c.value is not None else none_code
                     self.emit(f"{matched} = _rt.lor({matched}, _rt.land({outer}, {hit}))")
-                    self.emit(f"{mask} = _rt.andnot({matched}, {brk})")
+                    exited = [brk] + self.exit_masks({"return", "discard", "continue"})
+                    self.emit(f"{mask} = _rt.andnot({matched}, {', '.join(exited)})")
                     continue
                 self.stmt(c)
                 exits = self.exit_masks(_jumps(c) | ({"discard"} if self.calls_discarding(c) else set()))

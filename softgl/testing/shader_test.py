@@ -199,16 +199,25 @@ class Runner:
         self.draw(attributes, np.array([[0, 1, 2], [2, 1, 3]]))
 
     def draw_arrays(self, mode, first, count):
-        header, rows = self.t.vertex_data[0].split(), [_floats(r) for r in self.t.vertex_data[1:]]
-        data = np.array(rows, np.float32)[first:first + count]
-        attributes, col = {}, 0
-        for h in header:
-            name, _, kind = (h.split("/") + ["", ""])[:3]
-            n = int(re.search(r"(\d)", kind).group(1)) if re.search(r"\d", kind) else 1
-            if "mat" in kind:
-                raise Skip("matrix vertex attributes")
-            attributes[name] = data[:, col:col + n]
-            col += n
+        """[vertex data]: a header of name/type/components columns, then one vertex a row."""
+        header = [(h.split("/") + ["float", "1"])[:3] for h in self.t.vertex_data[0].split()]
+        columns = {name: [] for name, _, _ in header}
+        for row in self.t.vertex_data[1:]:
+            values = iter(row.split())
+            for name, kind, comps in header:
+                n = int(re.search(r"\d+", comps).group()) if re.search(r"\d", comps) else 1
+                if "mat" in comps:
+                    raise Skip("matrix vertex attributes")
+                columns[name].append([next(values) for _ in range(n)])
+        attributes = {}
+        for name, kind, _ in header:
+            rows = columns[name][first:first + count]
+            if kind in ("int", "uint"):
+                bits = np.array([[int(v, 0) & 0xFFFFFFFF for v in r] for r in rows], np.uint32)
+                attributes[name] = bits.view(np.int32) if kind == "int" else bits
+            else:
+                attributes[name] = np.array([[float(v) for v in r] for r in rows], np.float32)
+        data = next(iter(attributes.values()))
         if "piglit_vertex" in attributes:
             attributes["gl_Vertex"] = attributes["piglit_vertex"]
         k = len(data)
