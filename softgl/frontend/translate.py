@@ -309,6 +309,8 @@ class Translator:
             if storage == "const":
                 self.const_decl(dec, t, global_=True)
                 continue
+            if t.dims and t.dims[0] is None and dec.init is None:
+                self.unsupported(f"array '{dec.name}' sized by its later uses (declare its size)", dec)
             var = self.declare_global(dec.name, t, storage, interpolation=interpolation)
             if dec.init is not None and storage in ("uniform", "global"):
                 lines, self.lines = self.lines, []
@@ -505,7 +507,7 @@ class Translator:
                 code = self.coerce(code, it, t, dec.init, "initializer")
             else:
                 if t.dims and t.dims[0] is None:
-                    self.error(f"array '{dec.name}' needs a size or an initializer", dec)
+                    self.unsupported(f"array '{dec.name}' sized by its later uses (declare its size)", dec)
                 code = self.zero(t)
             py = self.local_name(dec.name)
             self.emit(f"{py} = {code}")

@@ -19,7 +19,7 @@ import numpy as np
 
 from .. import raster
 from ..frontend.errors import GLSLError
-from ..frontend.program import GLSLProgram, sampler_names
+from ..frontend.program import GLSLProgram, sampler_names, uniform_type
 from ..frontend.translate import Unsupported
 from ..texture import Sampler, Texture2D, sampler2D
 
@@ -133,6 +133,7 @@ class Runner:
         self.fb = raster.Framebuffer(*self.size)
         self.tolerance = np.full(4, TOLERANCE)
         self.uniforms: dict = {}
+        self.current_color = (1.0, 1.0, 1.0, 1.0)
         self.textures: dict = {}
         self.params: dict = {}
         self.compile = compile_shaders
@@ -175,9 +176,9 @@ class Runner:
         for name in list(self.program.vertex.inputs()) + [n for n in self.program.vertex.builtins_used]:
             if name in attributes:
                 attrs[name] = attributes[name]
-        if "gl_Color" in self.program.vertex.builtins_used:
+        if "gl_Color" in self.program.vertex.builtins_used:     # the current colour (glColor)
             n = len(next(iter(attributes.values())))
-            attrs["gl_Color"] = np.ones((n, 4), np.float32)
+            attrs["gl_Color"] = np.tile(np.float32(self.current_color), (n, 1))
         missing = [n for n in self.program.vertex.inputs() if n not in attrs]
         if missing:
             raise Skip(f"vertex attributes {missing} have no data")
@@ -257,6 +258,8 @@ class Runner:
         kind, name, values = parts
         if kind.startswith("sampler") or kind in ("handle",):
             raise Skip(f"uniform {kind}")
+        types = {**self.program.vertex.uniforms(), **self.program.fragment.uniforms()}
+        t = uniform_type(types, name)
         nums = values.replace(",", " ").replace(";", " ").split()
         if kind.startswith(("uint", "uvec")):
             arr = np.array([int(v, 0) & 0xFFFFFFFF for v in nums], np.uint32)
@@ -271,6 +274,8 @@ class Runner:
                             else np.float32(float(v)) for v in nums], np.float32)
         else:
             raise Skip(f"uniform type {kind}")
+        if t is None or (not t.dims and not t.is_opaque_or_struct and arr.size != t.size):
+            return          # no such active uniform, or a glUniform of the wrong size: GL ignores it
         self.uniforms[name] = arr
 
     def run(self):
@@ -344,8 +349,10 @@ class Runner:
                 raise Skip(f"texparameter {words[2]}")
             unit = max(self.textures) if self.textures else 0
             self.params.setdefault(unit, {})[key] = words[3]
-        elif m(r"(link success|link error)", cmd):
-            pass
+        elif m(r"color ", cmd):
+            self.current_color = tuple(_floats(cmd)[:4])
+        elif m(r"(link success|link error|hint )", cmd):
+            pass                                # hints change no result softgl computes
         elif m(r"enable GL_CLIP_PLANE|enable GL_CLIP_DISTANCE", cmd):
             raise Skip("user clip planes")
         elif m(r"(enable|disable) GL_", cmd):
