@@ -328,6 +328,13 @@ class Runner:
             self.textures[unit] = (Texture2D((img * 255).astype(np.uint8)),
                                    dict(min_filter="nearest", mag_filter="nearest",
                                         wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
+        elif m(r"texture miptree (\d+)", cmd):
+            # piglit's miptree: 8x8 with levels 0-3 solid red, green, blue, white
+            levels = [np.tile(np.uint8(c), (8 >> d, 8 >> d, 1)) for d, c in
+                      enumerate(([255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255], [255] * 4))]
+            self.textures[int(_floats(cmd)[0])] = (Texture2D(levels), dict(
+                min_filter="nearest_mipmap_nearest", mag_filter="nearest",
+                wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
         elif m(r"texture checkerboard ", cmd):
             v = _floats(cmd)
             unit, level, w, h = (int(x) for x in v[:4])
@@ -344,11 +351,13 @@ class Runner:
                                         wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
         elif m(r"texparameter 2D ", cmd):
             words = cmd.split()
-            key = {"min": "min_filter", "mag": "mag_filter", "wrap_s": "wrap_s", "wrap_t": "wrap_t"}.get(words[2])
+            key = {"min": "min_filter", "mag": "mag_filter", "wrap_s": "wrap_s", "wrap_t": "wrap_t",
+                   "lod_bias": "lod_bias", "min_lod": "min_lod", "max_lod": "max_lod"}.get(words[2])
             if key is None:
                 raise Skip(f"texparameter {words[2]}")
+            value = float(words[3]) if key.endswith(("lod", "bias")) else words[3]
             unit = max(self.textures) if self.textures else 0
-            self.params.setdefault(unit, {})[key] = words[3]
+            self.params.setdefault(unit, {})[key] = value
         elif m(r"color ", cmd):
             self.current_color = tuple(_floats(cmd)[:4])
         elif m(r"(link success|link error|hint )", cmd):
