@@ -241,7 +241,13 @@ class GLSLProgram:
         _set_uniforms(G, stage, uniforms)
         return G
 
-    def run_vertex(self, v, u) -> dict:
+    def run_vertex(self, v, u, capture=()) -> dict:
+        """Run the vertex shader over the attributes ``v`` (and ``gl_VertexID`` /
+        ``gl_InstanceID`` (n,) ints, when the caller gives them; else 0..n-1 and 0).
+
+        Returns ``gl_Position`` and the varyings the fragment stage reads, plus the outputs
+        named in ``capture`` in their GLSL types (transform feedback, GL 4.6 §13.3).
+        """
         st = self.vertex
         given = vars(v)
         n = len(next(iter(given.values())))
@@ -252,16 +258,17 @@ class GLSLProgram:
             setattr(G, name, _attribute(var.type, given[name], n, name))
         for name in st.builtins_used:
             if BV.VERTEX.get(name, (None, ""))[1] == "in":
-                if name == "gl_VertexID":
+                if name in given:
+                    setattr(G, name, _attribute(st.types[name], given[name], n, name))
+                elif name == "gl_VertexID":
                     G.gl_VertexID = np.arange(n, dtype=np.int32)[:, None]
                 elif name == "gl_InstanceID":
                     G.gl_InstanceID = np.zeros((1, 1), np.int32)
-                elif name in given:
-                    setattr(G, name, _attribute(st.types[name], given[name], n, name))
         with np.errstate(all="ignore"):
             st.init(G)
             st.main(G, True)
-        out = {"gl_Position": np.broadcast_to(G.gl_Position, (n, 4)).astype(np.float64)}
+        position = getattr(G, "gl_Position", np.zeros((1, 4), np.float32))   # unwritten: undefined
+        out = {"gl_Position": np.broadcast_to(position, (n, 4)).astype(np.float64)}
         wanted = {src for src, _, _ in self.varyings.values()}
         for name, var in st.outputs().items():
             if name in wanted:
@@ -269,6 +276,12 @@ class GLSLProgram:
         for name in st.builtins_used:
             if _output_name(name) in wanted and BV.VERTEX.get(name, (None, ""))[1] == "out":
                 out[_output_name(name)] = self._varying(getattr(G, name), n, st.types[name])
+        for name in capture:
+            t = st.outputs()[name].type if name in st.outputs() else st.types.get(name)
+            if t is None or (name.startswith("gl_") and name not in st.builtins_used | {"gl_Position"}):
+                raise ValueError(f"capture: {name!r} is not an output of the vertex shader")
+            value = out["gl_Position"] if name == "gl_Position" else getattr(G, name)
+            out[name] = np.broadcast_to(np.asarray(value), (n,) + t.value_shape).astype(t.dtype)
         for src in wanted - set(out):
             t = next(t for s, t, _ in self.varyings.values() if s == src)
             out[src] = np.zeros((n,) + t.value_shape, np.float32)
