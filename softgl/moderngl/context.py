@@ -41,6 +41,7 @@ class Context:
         self.texture_units, self.sampler_units = {}, {}
         self.max_texture_units, self.max_anisotropy, self.max_samples = 32, 16.0, 0
         self.error = "GL_NO_ERROR"
+        self.seamless = True     # TEXTURE_CUBE_MAP_SEAMLESS, which moderngl enables (§8.13.1)
 
     for _name in [n for n in dir(C) if n.isupper()]:
         locals()[_name] = getattr(C, _name)
@@ -129,12 +130,13 @@ class Context:
             raise NotImplementedError("softgl.moderngl: fragment_outputs / attributes locations")
         return Program(self, vertex_shader, fragment_shader, varyings)
 
-    def vertex_array(self, program, content, index_buffer=None, index_element_size=4,
-                     skip_errors=False, mode=None, *attributes) -> VertexArray:
-        if isinstance(content, Buffer):
-            return self.simple_vertex_array(program, content, index_buffer, *attributes,
-                                            index_element_size=index_element_size, mode=mode)
-        return VertexArray(self, program, content, index_buffer, index_element_size, mode)
+    def vertex_array(self, *args, **kwargs) -> VertexArray:
+        """vertex_array(program, content, index_buffer=None, index_element_size=4,
+        skip_errors=False, mode=None), or vertex_array(program, buffer, *attributes)."""
+        if len(args) > 1 and isinstance(args[1], Buffer):
+            return self.simple_vertex_array(*args, **kwargs)
+        kwargs.pop("skip_errors", None)
+        return VertexArray(self, *args, **kwargs)
 
     def simple_vertex_array(self, program, buffer, *attributes, index_buffer=None,
                             index_element_size=4, mode=None) -> VertexArray:

@@ -41,7 +41,7 @@ def uniform_values(ctx, prog) -> dict:
             raise NotImplementedError(f"softgl.moderngl: {u.element.name} {u.name!r} reading a "
                                       f"{type(tex).__name__} (sampler2D Textures and samplerCube "
                                       f"TextureCubes only)")
-        out[u.name] = tex.sampled(ctx.sampler_units.get(unit))
+        out[u.name] = tex.sampled(ctx.sampler_units.get(unit), ctx.seamless)
     return out
 
 

@@ -100,11 +100,32 @@ class _Sampling:
 
     def _init_state(self, repeat: bool):
         self.filter = (LINEAR, LINEAR)
-        self.repeat_x = self.repeat_y = self.repeat_z = repeat
+        self.wrap = [enums.REPEAT if repeat else enums.CLAMP_TO_EDGE] * 3      # S, T, R
         self.anisotropy = 1.0
-        self._border_color, self._border = (0.0, 0.0, 0.0, 0.0), False
+        self.border = (0.0, 0.0, 0.0, 0.0)
         self.min_lod, self.max_lod = -1000.0, 1000.0
         self._max_level = 1000
+
+    def _repeat(axis: int):
+        def get(self) -> bool:
+            return self.wrap[axis] == enums.REPEAT
+
+        def put(self, value) -> None:
+            self.wrap[axis] = enums.REPEAT if value else enums.CLAMP_TO_EDGE
+        return property(get, put)
+
+    repeat_x, repeat_y, repeat_z = _repeat(0), _repeat(1), _repeat(2)
+    del _repeat
+
+    @property
+    def border_color(self) -> tuple:
+        return self.border
+
+    @border_color.setter
+    def border_color(self, value) -> None:
+        """As moderngl: setting a border colour makes every axis CLAMP_TO_BORDER."""
+        self.border = tuple(float(c) for c in value)
+        self.wrap = [enums.CLAMP_TO_BORDER] * 3
 
     def build_mipmaps(self, base=0, max_level=1000) -> None:
         """glGenerateMipmap (§8.14.4, Mesa's filter); the filter becomes
@@ -131,26 +152,24 @@ class _Sampling:
             self._sg = self._kind([decode(lv) for lv in [self.image] + self.levels])
         return self._sg
 
-    def sampled(self, sampler=None):
+    def sampled(self, sampler=None, seamless: bool = True):
+        """The texture as a softgl sampler uniform, with its own or ``sampler``'s state."""
         bind = samplerCube if self._kind is SGTextureCube else sampler2D
-        return bind(self.sg_texture(), (sampler or self).sg_sampler(self.image.dtype == np.uint8))
+        return bind(self.sg_texture(), (sampler or self).sg_sampler(self.image.dtype == np.uint8, seamless))
 
     def release(self) -> None:
         self._sg = None
 
-    def sg_sampler(self, unorm: bool) -> SGSampler:
+    def sg_sampler(self, unorm: bool, seamless: bool = True) -> SGSampler:
         """The softgl Sampler; a unorm texture clamps the border colour to [0, 1] (§8.14.2)."""
-        border = tuple(min(max(c, 0.0), 1.0) for c in self._border_color) if unorm else self._border_color
-        wrap = [enums.REPEAT if r else
-                (enums.CLAMP_TO_BORDER if self._border else enums.CLAMP_TO_EDGE)
-                for r in (self.repeat_x, self.repeat_y, self.repeat_z)]
+        border = tuple(min(max(c, 0.0), 1.0) for c in self.border) if unorm else self.border
         if self.compare_func not in ("", "?"):
             raise NotImplementedError(f"softgl.moderngl: depth comparison (compare_func "
                                       f"{self.compare_func!r}); set compare_func = '' to sample depth")
-        return SGSampler(min_filter=self.filter[0], mag_filter=self.filter[1], wrap_s=wrap[0],
-                           wrap_t=wrap[1], wrap_r=wrap[2], border_color=border,
-                           min_lod=self.min_lod, max_lod=self.max_lod,
-                           max_anisotropy=max(1.0, float(self.anisotropy)), max_level=self._max_level)
+        return SGSampler(min_filter=self.filter[0], mag_filter=self.filter[1], wrap_s=self.wrap[0],
+                         wrap_t=self.wrap[1], wrap_r=self.wrap[2], border_color=border,
+                         min_lod=self.min_lod, max_lod=self.max_lod, seamless=seamless,
+                         max_anisotropy=max(1.0, float(self.anisotropy)), max_level=self._max_level)
 
 
 def _region(viewport, size) -> tuple:
@@ -277,17 +296,6 @@ class Sampler(_Sampling):
         if border_color is not None:
             self.border_color = border_color
         self.min_lod, self.max_lod = min_lod, max_lod
-
-    @property
-    def border_color(self) -> tuple:
-        return self._border_color
-
-    @border_color.setter
-    def border_color(self, value) -> None:
-        """As moderngl: setting a border colour makes every axis CLAMP_TO_BORDER."""
-        self._border_color = tuple(float(c) for c in value)
-        self.repeat_x = self.repeat_y = self.repeat_z = False
-        self._border = True
 
     def use(self, location=0) -> None:
         self.ctx.bind_sampler(location, self)
