@@ -16,6 +16,9 @@ import sys
 
 import numpy as np
 
+from softgl.scene.mesh import uv_sphere
+from softgl.scene.transforms import clip_from_view, view_from_world
+
 VERTEX = """#version 330 core
 layout(location = 0) in vec3 aPos;
 uniform mat4 uModel;
@@ -73,30 +76,6 @@ def cube_faces(size: int = 64) -> np.ndarray:
     return np.clip(np.stack(faces), 0, 255).astype(np.uint8)
 
 
-def sphere(rows: int = 32, cols: int = 48):
-    th, ph = np.meshgrid(np.linspace(0, np.pi, rows + 1), np.linspace(0, 2 * np.pi, cols + 1), indexing="ij")
-    pos = np.stack([np.sin(th) * np.cos(ph), np.cos(th), -np.sin(th) * np.sin(ph)], -1)
-    k = np.arange(rows * (cols + 1)).reshape(rows, cols + 1)[:, :cols].reshape(-1)
-    tris = np.stack([k, k + cols + 1, k + 1, k + 1, k + cols + 1, k + cols + 2], -1)
-    return pos.reshape(-1, 3).astype(np.float32), tris.reshape(-1).astype(np.uint32)
-
-
-def perspective(fovy, aspect, near, far):
-    f = 1.0 / np.tan(np.radians(fovy) / 2)
-    return np.array([[f / aspect, 0, 0, 0], [0, f, 0, 0],
-                     [0, 0, (far + near) / (near - far), 2 * far * near / (near - far)], [0, 0, -1, 0]])
-
-
-def look_at(eye, target, up=(0.0, 1.0, 0.0)):
-    f = (target - eye) / np.linalg.norm(target - eye)
-    s = np.cross(f, up)
-    s /= np.linalg.norm(s)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = s, np.cross(s, f), -f
-    m[:3, 3] = -m[:3, :3] @ eye
-    return m
-
-
 def compile_program(GL, vertex, fragment):
     program = GL.glCreateProgram()
     for kind, source in ((GL.GL_VERTEX_SHADER, vertex), (GL.GL_FRAGMENT_SHADER, fragment)):
@@ -139,11 +118,12 @@ def render(GL, width: int = 480, height: int = 320) -> bytes:
     GL.glTexParameteri(GL.GL_TEXTURE_CUBE_MAP, GL.GL_TEXTURE_WRAP_R, GL.GL_CLAMP_TO_EDGE)
 
     eye = np.array([0.0, 0.6, 4.2])
-    view_proj = perspective(50, width / height, 0.1, 50) @ look_at(eye, np.array([0.0, 0.0, 0.0]))
+    view_proj = clip_from_view(50, width / height, 0.1, 50) @ view_from_world(eye, (0.0, 0.0, 0.0))
 
     vao = GL.glGenVertexArrays(1)
     GL.glBindVertexArray(vao)
-    pos, idx = sphere()
+    ball = uv_sphere(1.0, 32, 48)
+    pos, idx = ball.positions, ball.indices.astype(np.uint32).reshape(-1)
     upload(GL, pos, GL.GL_ARRAY_BUFFER)
     GL.glEnableVertexAttribArray(0)
     GL.glVertexAttribPointer(0, 3, GL.GL_FLOAT, GL.GL_FALSE, 12, ctypes.c_void_p(0))

@@ -181,15 +181,13 @@ class Context:
     def depth_renderbuffer(self, size, samples=0) -> Renderbuffer:
         return Renderbuffer(self, size, 1, samples, "f4", depth=True)
 
-    texture3d = _missing("texture3d (softgl samples 2D textures and cube maps)")
-    texture_array = _missing("texture_array (softgl samples 2D textures and cube maps)")
-    depth_texture_cube = _missing("depth_texture_cube")
-    compute_shader = _missing("compute shaders")
-    query = _missing("queries")
-    scope = _missing("scopes")
-    empty_framebuffer = _missing("empty_framebuffer")
-    copy_framebuffer = _missing("copy_framebuffer")
-    detect_framebuffer = _missing("detect_framebuffer (softgl has no window system)")
-    external_buffer = _missing("external_buffer")
-    external_texture = _missing("external_texture")
-    memory_barrier = _missing("memory_barrier")
+    for _name, _feature in {
+            "texture3d": "texture3d (softgl samples 2D textures and cube maps)",
+            "texture_array": "texture_array (softgl samples 2D textures and cube maps)",
+            "depth_texture_cube": "depth_texture_cube", "compute_shader": "compute shaders",
+            "query": "queries", "scope": "scopes", "empty_framebuffer": "empty_framebuffer",
+            "copy_framebuffer": "copy_framebuffer", "external_buffer": "external_buffer",
+            "detect_framebuffer": "detect_framebuffer (softgl has no window system)",
+            "external_texture": "external_texture", "memory_barrier": "memory_barrier"}.items():
+        locals()[_name] = _missing(_feature)
+    del _name, _feature

@@ -4,6 +4,9 @@ Each takes the module and a context (``mgl``, ``ctx``) and returns the bytes it 
 """
 import numpy as np
 
+from softgl.scene.mesh import uv_sphere
+from softgl.scene.transforms import clip_from_view, view_from_world
+
 QUAD_VS = """#version 330
 in vec2 in_pos;
 in vec2 in_uv;
@@ -190,32 +193,6 @@ void main() {
 """
 
 
-def _perspective(fovy, aspect, near, far):
-    f = 1.0 / np.tan(np.radians(fovy) / 2)
-    return np.array([[f / aspect, 0, 0, 0], [0, f, 0, 0],
-                     [0, 0, (far + near) / (near - far), 2 * far * near / (near - far)],
-                     [0, 0, -1, 0]])
-
-
-def _look_at(eye, target, up):
-    f = (target - eye) / np.linalg.norm(target - eye)
-    s = np.cross(f, up)
-    s /= np.linalg.norm(s)
-    u = np.cross(s, f)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = s, u, -f
-    m[:3, 3] = -m[:3, :3] @ eye
-    return m
-
-
-def _sphere(rows=24, cols=32):
-    th, ph = np.meshgrid(np.linspace(0, np.pi, rows + 1), np.linspace(0, 2 * np.pi, cols + 1), indexing="ij")
-    pos = np.stack([np.sin(th) * np.cos(ph), np.cos(th), np.sin(th) * np.sin(ph)], -1).reshape(-1, 3)
-    k = np.arange(rows * (cols + 1)).reshape(rows, cols + 1)[:, :cols].reshape(-1)
-    quads = np.stack([k, k + cols + 1, k + 1, k + 1, k + cols + 1, k + cols + 2], -1)
-    return pos.astype(np.float32), quads.reshape(-1).astype(np.uint32)
-
-
 def cube_faces(size=32):
     """Six smooth, distinct RGB faces (6, size, size, 3) uint8."""
     y, x = np.mgrid[0:size, 0:size] / (size - 1)
@@ -234,7 +211,7 @@ def skybox_reflection(mgl, ctx):
     sky.build_mipmaps()
     sky.filter = (mgl.LINEAR, mgl.LINEAR)
     eye = np.array([0.3, 0.8, 3.2])
-    view_proj = _perspective(55, 1.25, 0.1, 20) @ _look_at(eye, np.zeros(3), np.array([0, 1.0, 0]))
+    view_proj = clip_from_view(55, 1.25, 0.1, 20) @ view_from_world(eye, (0.0, 0.0, 0.0))
     sky_prog = ctx.program(vertex_shader=SKY_VS, fragment_shader=SKY_FS)
     sky_prog["inv_view_proj"].write(np.linalg.inv(view_proj).T.astype(np.float32).tobytes())
     sphere_prog = ctx.program(vertex_shader=SPHERE_VS, fragment_shader=SPHERE_FS)
@@ -242,7 +219,8 @@ def skybox_reflection(mgl, ctx):
     sphere_prog["eye"].value = tuple(eye)
     quad = ctx.vertex_array(sky_prog, [(ctx.buffer(np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32).tobytes()),
                                         "2f", "in_pos")])
-    pos, idx = _sphere()
+    mesh = uv_sphere(1.0, 24, 32)
+    pos, idx = mesh.positions, mesh.indices.astype(np.uint32).reshape(-1)
     ball = ctx.vertex_array(sphere_prog, [(ctx.buffer(pos.tobytes()), "3f", "in_pos")],
                             index_buffer=ctx.buffer(idx.tobytes()))
     fbo = ctx.framebuffer([ctx.renderbuffer((80, 64))], ctx.depth_renderbuffer((80, 64)))
