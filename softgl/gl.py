@@ -264,22 +264,17 @@ def glClearDepth(ctx, depth) -> None:
 
 @_gl
 def glClear(ctx, mask) -> None:
+    """§17.4.3: the buffers named in ``mask``, inside the scissor box when the test is on,
+    through glColorMask and glDepthMask."""
     _check(not mask & ~0x4500, 0x0501, f"mask 0x{int(mask):X} has bits that are not buffer bits")
     fbo = ctx.screen
-    color_mask, depth_mask = fbo.color_mask, fbo.depth_mask
-    if not mask & 0x4000:
-        fbo.color_mask = (False,) * 4
-    if not mask & 0x0100:
-        fbo.depth_mask = False
-    try:
-        fbo.clear(*ctx.clear_color, depth=ctx.clear_depth)
-    finally:
-        fbo.color_mask, fbo.depth_mask = color_mask, depth_mask
+    fbo.clear_buffers(fbo.scissor, ctx.clear_color if mask & 0x4000 else None,
+                      ctx.clear_depth if mask & 0x0100 and fbo.depth_mask else None, fbo.color_mask)
 
 
 @_gl
 def glColorMask(ctx, red, green, blue, alpha) -> None:
-    ctx.screen.color_mask = tuple(bool(c) for c in (red, green, blue, alpha))
+    ctx.screen.color_mask = ctx.screen.active_color_mask = tuple(bool(c) for c in (red, green, blue, alpha))
 
 
 @_gl

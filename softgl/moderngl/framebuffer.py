@@ -2,7 +2,9 @@
 
 Attachments are Textures or Renderbuffers holding their images as GL stores them (row 0
 = the bottom row). ``viewport``, ``scissor`` (None: the scissor test is off),
-``color_mask`` and ``depth_mask`` are per framebuffer, as moderngl keeps them.
+``color_mask`` and ``depth_mask`` are per framebuffer, as moderngl keeps them; moderngl
+applies ``color_mask`` when the framebuffer is used or cleared (``active_color_mask``),
+``depth_mask`` at once.
 """
 from __future__ import annotations
 
@@ -36,28 +38,37 @@ class Framebuffer:
         self.samples = 0
         self.viewport = (0, 0, self.width, self.height)
         self.scissor = None
-        self.color_mask = (True, True, True, True)
+        self.color_mask = self.active_color_mask = (True, True, True, True)
         self.depth_mask = True
 
     def use(self) -> None:
+        """Bind for drawing; as in moderngl, this is when ``color_mask`` takes effect."""
         self.ctx.fbo = self
+        self.active_color_mask = self.color_mask
 
     def clear(self, red=0.0, green=0.0, blue=0.0, alpha=0.0, depth=1.0, viewport=None, color=None):
-        """glClear of the colour and depth buffers inside ``viewport`` (or the scissor box,
-        or everything), honouring color_mask and depth_mask (§17.4.3)."""
+        """moderngl's clear: every colour channel (moderngl clears through the colour
+        mask, then applies it) and the depth buffer where depth_mask allows, inside
+        ``viewport`` (or the scissor box, or everywhere)."""
         if color is not None:
             red, green, blue, alpha, *_ = tuple(color) + (0.0, 0.0, 0.0, 0.0)
         box = viewport if viewport is not None else self.scissor
+        self.clear_buffers(box, (red, green, blue, alpha), depth if self.depth_mask else None, (True,) * 4)
+        self.active_color_mask = self.color_mask
+
+    def clear_buffers(self, box, rgba, depth, color_mask) -> None:
+        """glClear (§17.4.3) inside ``box`` (x, y, w, h; None: everywhere): the colour
+        buffers' channels ``color_mask`` lets through to ``rgba`` (None: not cleared),
+        the depth buffer to ``depth`` (None: not cleared)."""
         x, y, w, h = (0, 0, self.width, self.height) if box is None else (
             (0, 0, *box) if len(box) == 2 else tuple(box))
         region = np.s_[max(y, 0):max(y + h, 0), max(x, 0):max(x + w, 0)]
-        rgba = np.array([red, green, blue, alpha], np.float32)
-        mask = np.array(self.color_mask, bool)
-        for a in self.color_attachments:
+        mask = np.array(color_mask, bool)
+        for a in self.color_attachments if rgba is not None else ():
             values = a.load()
-            values[region] = np.where(mask, rgba, values[region])
+            values[region] = np.where(mask, np.array(rgba, np.float32), values[region])
             a.store(values)
-        if self.depth_attachment is not None and self.depth_mask:
+        if self.depth_attachment is not None and depth is not None:
             d = self.depth_attachment.load()
             d[region] = np.float32(min(max(depth, 0.0), 1.0))
             self.depth_attachment.store(d)

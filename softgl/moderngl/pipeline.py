@@ -124,9 +124,9 @@ def draw(ctx, prog, attributes: dict, tris: np.ndarray) -> None:
         box = np.zeros((h, w), bool)
         box[max(sy - y, 0):max(sy + sh - y, 0), max(sx - x, 0):max(sx + sw - x, 0)] = True
         keep &= box
-    if colour is not None and any(fbo.color_mask):
+    if colour is not None and any(fbo.active_color_mask):
         image = colour.load()
-        mask = keep[local][..., None] & np.array(fbo.color_mask, bool)
+        mask = keep[local][..., None] & np.array(fbo.active_color_mask, bool)
         image[inside] = np.where(mask, target.color[local], image[inside])
         colour.store(image)
     if depth is not None and test and fbo.depth_mask:

@@ -85,7 +85,18 @@ def depth_and_culling(mgl, ctx):
     ctx.disable(mgl.DEPTH_TEST)
     vao2.render(mgl.TRIANGLE_FAN)
     ctx.scissor = None
+    ctx.viewport = (0, 0, 40, 32)
     ctx.disable(mgl.CULL_FACE)
+    ctx.enable(mgl.DEPTH_TEST)
+    fbo.color_mask, fbo.depth_mask = (False, True, True, False), False
+    prog["mvp"].write(np.diag([-0.7, 0.8, 0.5, 1.0]).astype(np.float32).tobytes())
+    vao.render(vertices=6)              # moderngl applies depth_mask now, color_mask at use()
+    fbo.use()
+    prog["mvp"].write(np.diag([0.5, -0.6, 0.4, 1.0]).astype(np.float32).tobytes())
+    vao.render(vertices=6)
+    fbo.color_mask, fbo.depth_mask = (True, True, True, True), True
+    fbo.use()
+    ctx.disable(mgl.DEPTH_TEST)
     return fbo.read(components=4) + fbo.read(components=1, attachment=-1, dtype="f4")
 
 
@@ -249,3 +260,60 @@ def state_round_trips(mgl, ctx):
     return np.array(prog["mvp"].value, np.float32).tobytes() + prog["mvp"].read() + buf.read() \
         + tex.read() + fbo.read(components=2, dtype="f4") \
         + fbo.read(components=4, dtype="f1")
+
+
+FULLSCREEN_VS = """#version 330
+out vec2 v_uv;
+void main() {
+    vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));
+    v_uv = p * 0.5 + 0.5;
+    gl_Position = vec4(p, 0.0, 1.0);
+}
+"""
+SHOW_FS = """#version 330
+uniform sampler2D picture;
+uniform sampler2D depth;
+uniform float lod;
+in vec2 v_uv;
+out vec4 color;
+void main() {
+    color = vec4(textureLod(picture, v_uv, lod).rgb, 1.0) + vec4(0.0, 0.0, texture(depth, v_uv).r * 0.25, 0.0);
+}
+"""
+
+
+def render_to_texture(mgl, ctx):
+    """Render into a texture with a depth texture, then show both through a buffer-less
+    fullscreen triangle (gl_VertexID): mipmaps of the rendered texture, a sampler object
+    with a border colour, the depth texture read with compare_func ''."""
+    picture = ctx.texture((32, 32), 4)
+    depth = ctx.depth_texture((32, 32))
+    offscreen = ctx.framebuffer([picture], depth)
+    offscreen.use()
+    offscreen.clear(0.3, 0.1, 0.0, 1.0)
+    ctx.enable(mgl.DEPTH_TEST)
+    depth_and_culling_scene(mgl, ctx)
+    ctx.disable(mgl.DEPTH_TEST)
+    picture.build_mipmaps()
+    depth.compare_func = ""
+    depth.filter = (mgl.NEAREST, mgl.NEAREST)
+    prog = ctx.program(vertex_shader=FULLSCREEN_VS, fragment_shader=SHOW_FS)
+    prog["picture"].value, prog["depth"].value, prog["lod"].value = 2, 5, 0.6
+    picture.use(2)
+    depth.use(5)
+    border = ctx.sampler(filter=(mgl.LINEAR_MIPMAP_LINEAR, mgl.LINEAR), border_color=(0.0, 1.0, 0.0, 1.0))
+    border.use(2)
+    screen = ctx.simple_framebuffer((37, 37))
+    screen.use()
+    ctx.vertex_array(prog, []).render(vertices=3)
+    border.clear(2)
+    return screen.read(components=4) + offscreen.read(components=1, attachment=-1, dtype="f4")
+
+
+def depth_and_culling_scene(mgl, ctx):
+    """Two crossing triangles of MESH_VS / MESH_FS, depth-tested."""
+    rec = np.array([[-1, -1, 0.5, 1, 0, 0], [1, -1, -0.5, 0, 1, 0], [0, 1, 0.0, 0, 0, 1],
+                    [-1, 1, 0.2, 1, 1, 0], [0, -1, 0.9, 1, 0, 1], [1, 1, 0.2, 0, 1, 1]], np.float32)
+    prog = ctx.program(vertex_shader=MESH_VS, fragment_shader=MESH_FS)
+    prog["mvp"].value = tuple(np.eye(4).reshape(-1))
+    ctx.vertex_array(prog, [(ctx.buffer(rec.tobytes()), "3f 3f", "in_pos", "in_color")]).render()

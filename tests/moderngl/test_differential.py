@@ -4,7 +4,6 @@ import pytest
 
 import softgl.moderngl as softgl_moderngl
 from softgl.testing.llvmpipe_frame import psnr
-
 from tests.moderngl import moderngl_scripts as scripts
 
 
@@ -23,14 +22,16 @@ def test_bytes_identical(gl, script):
     assert got == expected
 
 
-@pytest.mark.parametrize("script, size", [(scripts.depth_and_culling, (32, 40)),
-                                          (scripts.instanced_quads, (48, 48)),
-                                          (scripts.skybox_reflection, (64, 80))])
-def test_pixels_within_40db(gl, script, size):
+@pytest.mark.parametrize("script, width, height, components", [
+    (scripts.depth_and_culling, 40, 32, 4), (scripts.instanced_quads, 48, 48, 4),
+    (scripts.skybox_reflection, 80, 64, 3), (scripts.render_to_texture, 37, 37, 4)])
+def test_pixels_within_40db(gl, script, width, height, components):
     expected, got = _both(gl, script)
     assert len(got) == len(expected)
-    n = size[0] * size[1]
-    a = np.frombuffer(expected[:n * 4 if script is not scripts.skybox_reflection else n * 3], np.uint8)
-    b = np.frombuffer(got[:len(a)], np.uint8)
-    assert psnr(a / 255.0, b / 255.0) >= 40.0
-    assert np.abs(a.astype(int) - b).max() <= 8
+    n = width * height * components
+    a, b = (np.frombuffer(x[:n], np.uint8).reshape(height, width, components) / 255.0 for x in (expected, got))
+    assert psnr(a, b) >= 40.0
+    assert np.abs(a - b).max() <= 3 / 255 + 1e-9
+    if len(expected) > n:                           # the depth buffer, as float32
+        da, db = (np.frombuffer(x[n:], np.float32) for x in (expected, got))
+        assert np.abs(da - db).max() < 2e-5
