@@ -317,3 +317,23 @@ def depth_and_culling_scene(mgl, ctx):
     prog = ctx.program(vertex_shader=MESH_VS, fragment_shader=MESH_FS)
     prog["mvp"].value = tuple(np.eye(4).reshape(-1))
     ctx.vertex_array(prog, [(ctx.buffer(rec.tobytes()), "3f 3f", "in_pos", "in_color")]).render()
+
+
+def float_targets(mgl, ctx):
+    """A half-float texture, NEAREST, drawn into a float32 colour texture through
+    simple_vertex_array and ctx.clear; read back as f4 and as f1."""
+    rng = np.random.default_rng(9)
+    texels = rng.uniform(-2, 2, (4, 6, 4)).astype(np.float16)
+    tex = ctx.texture((6, 4), 4, texels.tobytes(), dtype="f2")
+    tex.filter = (mgl.NEAREST, mgl.NEAREST)
+    prog = ctx.program(vertex_shader=QUAD_VS, fragment_shader=QUAD_FS)
+    prog["tint"].value = (1.0, -1.0, 0.5, 2.0)
+    quad = np.array([-1, -1, 0, 0, 1, -1, 1, 0, -1, 1, 0, 1, 1, 1, 1, 1], np.float32)
+    vao = ctx.simple_vertex_array(prog, ctx.buffer(quad.tobytes()), "in_pos", "in_uv")
+    target = ctx.texture((24, 16), 4, dtype="f4")
+    fbo = ctx.framebuffer(target)
+    fbo.use()
+    ctx.clear(0.25, 0.5, 0.75, 1.0)
+    tex.use(0)
+    vao.render(mgl.TRIANGLE_STRIP, vertices=4)
+    return fbo.read(components=4, dtype="f4") + fbo.read(components=3) + target.read()

@@ -114,3 +114,10 @@ def test_front_and_back_culling_draws_nothing(ctx):
     ctx.front_face = "ccw"
     vao.render()
     assert any(fbo.read(components=4))
+
+
+def test_vertex_array_with_a_buffer_reads_the_format_from_the_shader(ctx):
+    prog = ctx.program(vertex_shader=scripts.QUAD_VS, fragment_shader=scripts.QUAD_FS)
+    vao = ctx.vertex_array(prog, ctx.buffer(np.zeros(16, np.float32).tobytes()), "in_pos", "in_uv")
+    assert vao.vertices == 4
+    assert [lay.stride for _, lay, _ in vao._bindings] == [16]
