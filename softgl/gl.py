@@ -127,7 +127,7 @@ class _ProgramObject:
 
 class _TextureObject:
     def __init__(self):
-        self.target, self.texture = None, None
+        self.target, self.texture, self.faces = None, None, set()
         self.state = _mgl.Sampler(None)          # parameters set before the image exists
         self.state.filter = (0x2702, 0x2601)     # GL's defaults (§8.22, Table 23.18)
 
@@ -397,7 +397,9 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
         tex = obj.texture
         if tex is None or tex.size != (width, height) or tex.components != comps:
             obj.texture = tex = _mgl.TextureCube(ctx.mgl, (width, height), comps, dtype=dtype)
+            obj.faces = set()
         tex.write(int(target) - 0x8515, image.tobytes())
+        obj.faces.add(int(target) - 0x8515)
     _apply_state(obj)
 
 
@@ -595,13 +597,21 @@ def glGetAttribLocation(ctx, program, name) -> int:
     return p.locations.get(name.decode() if isinstance(name, bytes) else name, -1)
 
 
+_ELEMENTS = 4096     # a uniform's location is index * _ELEMENTS + array element
+
+
 @_gl
 def glGetUniformLocation(ctx, program, name) -> int:
+    """The location of a uniform, a struct member ("s.m") or an array element ("a[2]"), or -1."""
     p = _program(ctx, program)
     _check(p.linked, 0x0502, "the program is not linked")
-    key = re.sub(r"\[0\]$", "", name.decode() if isinstance(name, bytes) else name)
-    u = p.program.get(key, None)
-    return u.location if isinstance(u, _mgl.Uniform) else -1
+    key = name.decode() if isinstance(name, bytes) else name
+    m = re.fullmatch(r"(.+?)\[(\d+)\]", key)
+    base, element = (m.group(1), int(m.group(2))) if m and m.group(1) in p.program else (key, 0)
+    u = p.program.get(base, None)
+    if not isinstance(u, _mgl.Uniform) or element >= u.array_length:
+        return -1
+    return u.location * _ELEMENTS + element
 
 
 def _uniform(ctx, location, values, transpose=False, size=None) -> None:
@@ -610,15 +620,17 @@ def _uniform(ctx, location, values, transpose=False, size=None) -> None:
         return
     _check(ctx.current != 0, 0x0502, "no program is in use")
     prog = ctx.programs[ctx.current].program
-    u = next((m for m in prog.uniforms() if m.location == location), None)
+    index, element = divmod(int(location), _ELEMENTS)
+    u = next((m for m in prog.uniforms() if m.location == index), None)
     _check(u is not None, 0x0502, f"location {location} is not a uniform of the current program")
     a = np.asarray(values, np.float64 if u.element.base in ("float", "double") else np.int64)
     if transpose:
         a = np.swapaxes(a.reshape(-1, size[0], size[1]), 1, 2)
     a = a.reshape(-1)
-    _check(a.size <= u._data.size and a.size % max(u.dimension, 1) == 0, 0x0502,
-           f"{a.size} values do not fit uniform {u.name!r}")
-    u._data[:a.size] = a
+    start = element * u.dimension
+    _check(start + a.size <= u._data.size and a.size % u.dimension == 0, 0x0502,
+           f"{a.size} values do not fit uniform {u.name!r} from element {element}")
+    u._data[start:start + a.size] = a
 
 
 def _vector_setter(n: int, name: str):
@@ -788,6 +800,12 @@ def _bind_units(ctx) -> None:
     """Texture units as the draw's samplers see them (§8.1): the one bound target per unit."""
     ctx.mgl.texture_units.clear()
     for unit, targets in ctx.units.items():
+        for n in targets.values():
+            missing = set(range(6)) - ctx.textures[n].faces if n and ctx.textures[n].target == 0x8513 else ()
+            if missing:
+                raise ValueError(f"texture {n}: cube map faces {sorted(missing)} (+X, -X, +Y, -Y, +Z, -Z "
+                                 f"= 0..5) were not given the same size and format with glTexImage2D; "
+                                 f"GL samples an incomplete cube map as (0, 0, 0, 1)")
         live = [ctx.textures[n].texture for n in targets.values() if n and ctx.textures[n].texture]
         if len(live) > 1:
             raise NotImplementedError("softgl.gl: a unit with both a 2D texture and a cube map bound")

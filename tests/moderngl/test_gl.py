@@ -83,3 +83,36 @@ def test_cube_faces_and_parameters_reach_the_sampler():
     assert s.wrap_s == sgl.GL_MIRRORED_REPEAT and s.max_anisotropy == 4.0
     assert s.min_filter == sgl.GL_NEAREST_MIPMAP_LINEAR                # GL's default
     assert sgl.glGetError() == sgl.GL_NO_ERROR
+
+
+def _program(vertex, fragment):
+    prog = sgl.glCreateProgram()
+    for kind, src in ((sgl.GL_VERTEX_SHADER, vertex), (sgl.GL_FRAGMENT_SHADER, fragment)):
+        sh = sgl.glCreateShader(kind)
+        sgl.glShaderSource(sh, src)
+        sgl.glCompileShader(sh)
+        sgl.glAttachShader(prog, sh)
+    sgl.glLinkProgram(prog)
+    assert sgl.glGetProgramiv(prog, sgl.GL_LINK_STATUS), sgl.glGetProgramInfoLog(prog)
+    return prog
+
+
+def test_uniform_array_elements_and_draw_arrays():
+    sgl.create_context(8, 8)
+    prog = _program("#version 330\nlayout(location = 0) in vec2 p;\nvoid main() { gl_Position = vec4(p, 0, 1); }",
+                    "#version 330\nuniform vec3 colors[3];\nout vec4 c;\nvoid main() { c = vec4(colors[2], 1); }")
+    sgl.glUseProgram(prog)
+    sgl.glUniform3f(sgl.glGetUniformLocation(prog, "colors[2]"), 0.0, 1.0, 0.0)
+    vao = sgl.glGenVertexArrays(1)
+    sgl.glBindVertexArray(vao)
+    buf = sgl.glGenBuffers(1)
+    sgl.glBindBuffer(sgl.GL_ARRAY_BUFFER, buf)
+    data = np.array([-1, -1, 3, -1, -1, 3], np.float32)
+    sgl.glBufferData(sgl.GL_ARRAY_BUFFER, data.nbytes, data, sgl.GL_STATIC_DRAW)
+    sgl.glEnableVertexAttribArray(0)
+    sgl.glVertexAttribPointer(0, 2, sgl.GL_FLOAT, sgl.GL_FALSE, 0, None)
+    sgl.glDrawArrays(sgl.GL_TRIANGLES, 0, 3)
+    assert sgl.glReadPixels(3, 3, 1, 1, sgl.GL_RGBA, sgl.GL_UNSIGNED_BYTE) == bytes([0, 255, 0, 255])
+    assert sgl.glGetError() == sgl.GL_NO_ERROR
+    with pytest.raises(NotImplementedError, match="POINTS"):
+        sgl.glDrawArrays(sgl.GL_POINTS, 0, 3)
