@@ -812,3 +812,6 @@ def _bind_units(ctx) -> None:
         if live:
             ctx.mgl.texture_units[unit] = live[0]
 
+
+
+__all__ = sorted(n for n in globals() if n.startswith(("GL_", "gl"))) + ["GLError", "create_context"]

@@ -113,6 +113,16 @@ class Context:
     def release(self) -> None:
         """Nothing to free."""
 
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        """softgl contexts need no making current."""
+
+    @property
+    def extensions(self) -> set:
+        return set()
+
     # ----- objects -----
     def buffer(self, data=None, reserve=0, dynamic=False) -> Buffer:
         return Buffer(self, data, reserve, dynamic)
