@@ -337,3 +337,66 @@ def float_targets(mgl, ctx):
     tex.use(0)
     vao.render(mgl.TRIANGLE_STRIP, vertices=4)
     return fbo.read(components=4, dtype="f4") + fbo.read(components=3) + target.read()
+
+
+CUBES_VS = """#version 330
+uniform mat4 view_proj;
+in vec3 in_pos;
+in vec3 in_normal;
+in vec3 in_offset;
+in vec4 in_color;
+out vec3 v_normal;
+flat out vec4 v_color;
+void main() {
+    float a = 0.4 * float(gl_InstanceID);
+    mat3 turn = mat3(cos(a), 0.0, -sin(a), 0.0, 1.0, 0.0, sin(a), 0.0, cos(a));
+    v_normal = turn * in_normal;
+    v_color = in_color;
+    gl_Position = view_proj * vec4(turn * in_pos * 0.35 + in_offset, 1.0);
+}
+"""
+CUBES_FS = """#version 330
+in vec3 v_normal;
+flat in vec4 v_color;
+out vec4 color;
+void main() {
+    float light = 0.3 + 0.7 * max(dot(normalize(v_normal), normalize(vec3(0.4, 0.8, 0.6))), 0.0);
+    color = vec4(v_color.rgb * light, 1.0);
+}
+"""
+
+
+def instanced_cubes(mgl, ctx):
+    """Nine instanced cubes (24 vertices, 36 indices), per-instance "3f 4f1/i", each turned by
+    gl_InstanceID, flat colours, depth test and back-face culling."""
+    corners, normals, index = [], [], []
+    for axis in range(3):
+        for sign in (-1.0, 1.0):
+            n = np.zeros(3)
+            n[axis] = sign
+            u, v = np.roll(np.eye(3), 1, axis=0)[axis], np.roll(np.eye(3), 2, axis=0)[axis]
+            if sign < 0:
+                u, v = v, u
+            base = len(corners)
+            corners += [n + du * u + dv * v for du, dv in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+            normals += [n] * 4
+            index += [base, base + 1, base + 2, base, base + 2, base + 3]
+    vertices = np.hstack([corners, normals]).astype(np.float32)
+    grid = np.array([(x, y, 0.0) for y in (-1, 0, 1) for x in (-1, 0, 1)], np.float32)
+    per_instance = np.zeros(9, [("offset", np.float32, 3), ("color", np.uint8, 4)])
+    per_instance["offset"] = grid
+    per_instance["color"] = [(40 + 25 * i, 200 - 20 * i, 90 + 15 * (i % 3) * 5, 255) for i in range(9)]
+    prog = ctx.program(vertex_shader=CUBES_VS, fragment_shader=CUBES_FS)
+    eye = np.array([0.8, 1.6, 4.5])
+    view_proj = clip_from_view(45, 1.0, 0.5, 20) @ view_from_world(eye, (0.0, 0.0, 0.0))
+    prog["view_proj"].write(view_proj.T.astype(np.float32).tobytes())
+    vao = ctx.vertex_array(prog, [(ctx.buffer(vertices.tobytes()), "3f 3f", "in_pos", "in_normal"),
+                                  (ctx.buffer(per_instance.tobytes()), "3f 4f1/i", "in_offset", "in_color")],
+                           index_buffer=ctx.buffer(np.array(index, np.uint16).tobytes()), index_element_size=2)
+    fbo = ctx.simple_framebuffer((64, 64))
+    fbo.use()
+    fbo.clear(0.05, 0.05, 0.1, 1.0)
+    ctx.enable(mgl.DEPTH_TEST | mgl.CULL_FACE)
+    vao.render(instances=9)
+    ctx.disable(mgl.DEPTH_TEST | mgl.CULL_FACE)
+    return fbo.read(components=3)

@@ -24,6 +24,7 @@ def test_bytes_identical(gl, script):
 
 @pytest.mark.parametrize("script, width, height, components", [
     (scripts.depth_and_culling, 40, 32, 4), (scripts.instanced_quads, 48, 48, 4),
+    (scripts.instanced_cubes, 64, 64, 3),
     (scripts.skybox_reflection, 80, 64, 3), (scripts.render_to_texture, 37, 37, 4)])
 def test_pixels_within_40db(gl, script, width, height, components):
     expected, got = _both(gl, script)
