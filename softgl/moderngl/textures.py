@@ -127,6 +127,23 @@ class _Sampling:
         self.border = tuple(float(c) for c in value)
         self.wrap = [enums.CLAMP_TO_BORDER] * 3
 
+    def sg_sampler(self, unorm: bool, seamless: bool, max_level: int) -> SGSampler:
+        """The softgl Sampler; a unorm texture clamps the border colour to [0, 1] (§8.14.2).
+        ``max_level`` is the texture's (TEXTURE_MAX_LEVEL is texture state, not sampler state)."""
+        border = tuple(min(max(c, 0.0), 1.0) for c in self.border) if unorm else self.border
+        if self.compare_func not in ("", "?"):
+            raise NotImplementedError(f"softgl.moderngl: depth comparison (compare_func "
+                                      f"{self.compare_func!r}); set compare_func = '' to sample depth")
+        return SGSampler(min_filter=self.filter[0], mag_filter=self.filter[1], wrap_s=self.wrap[0],
+                         wrap_t=self.wrap[1], wrap_r=self.wrap[2], border_color=border,
+                         min_lod=self.min_lod, max_lod=self.max_lod, seamless=seamless,
+                         max_anisotropy=max(1.0, float(self.anisotropy)), max_level=max_level)
+
+
+class _Image(_Sampling):
+    """A texture's images (``image``, then ``levels`` 1..n once mipmaps are built) and
+    their softgl texture, rebuilt when they change."""
+
     def build_mipmaps(self, base=0, max_level=1000) -> None:
         """glGenerateMipmap (§8.14.4, Mesa's filter); the filter becomes
         (LINEAR_MIPMAP_LINEAR, LINEAR), as moderngl sets it. Levels stay as built until the
@@ -138,7 +155,7 @@ class _Sampling:
                                  self.image.dtype, self.components).reshape(
                            self.image.shape[:-3] + built.level(d).shape[:2] + (self.components,))
                        for d in range(1, built.n_levels)]
-        self._max_level, self._sg = int(max_level), built
+        self._max_level, self._sg = int(max_level), None
         self.filter = (LINEAR_MIPMAP_LINEAR, LINEAR)
 
     def use(self, location=0) -> None:
@@ -155,21 +172,11 @@ class _Sampling:
     def sampled(self, sampler=None, seamless: bool = True):
         """The texture as a softgl sampler uniform, with its own or ``sampler``'s state."""
         bind = samplerCube if self._kind is SGTextureCube else sampler2D
-        return bind(self.sg_texture(), (sampler or self).sg_sampler(self.image.dtype == np.uint8, seamless))
+        state = (sampler or self).sg_sampler(self.image.dtype == np.uint8, seamless, self._max_level)
+        return bind(self.sg_texture(), state)
 
     def release(self) -> None:
         self._sg = None
-
-    def sg_sampler(self, unorm: bool, seamless: bool = True) -> SGSampler:
-        """The softgl Sampler; a unorm texture clamps the border colour to [0, 1] (§8.14.2)."""
-        border = tuple(min(max(c, 0.0), 1.0) for c in self.border) if unorm else self.border
-        if self.compare_func not in ("", "?"):
-            raise NotImplementedError(f"softgl.moderngl: depth comparison (compare_func "
-                                      f"{self.compare_func!r}); set compare_func = '' to sample depth")
-        return SGSampler(min_filter=self.filter[0], mag_filter=self.filter[1], wrap_s=self.wrap[0],
-                         wrap_t=self.wrap[1], wrap_r=self.wrap[2], border_color=border,
-                         min_lod=self.min_lod, max_lod=self.max_lod, seamless=seamless,
-                         max_anisotropy=max(1.0, float(self.anisotropy)), max_level=self._max_level)
 
 
 def _region(viewport, size) -> tuple:
@@ -178,7 +185,7 @@ def _region(viewport, size) -> tuple:
     return (0, 0, *viewport) if len(viewport) == 2 else tuple(viewport)
 
 
-class Texture(_Sampling):
+class Texture(_Image):
     """ctx.texture(size, components, data=None, samples=0, alignment=1, dtype="f1") and
     ctx.depth_texture(size, data=None, samples=0, alignment=4)."""
 
@@ -224,7 +231,7 @@ class Texture(_Sampling):
         self.changed()
 
 
-class TextureCube(_Sampling):
+class TextureCube(_Image):
     """ctx.texture_cube(size, components, data=None, alignment=1, dtype="f1"): six faces
     +X, -X, +Y, -Y, +Z, -Z one after the other in ``data`` (§8.13)."""
 

@@ -79,7 +79,7 @@ def test_cube_faces_and_parameters_reach_the_sampler():
     sgl.glTexParameterf(sgl.GL_TEXTURE_CUBE_MAP, sgl.GL_TEXTURE_MAX_ANISOTROPY, 4.0)
     obj = sgl._current.textures[tex]
     assert obj.texture.image[5, 0, 0, 0] == 200
-    s = obj.texture.sg_sampler(True)
+    s = obj.texture.sg_sampler(True, True, obj.texture._max_level)
     assert s.wrap_s == sgl.GL_MIRRORED_REPEAT and s.max_anisotropy == 4.0
     assert s.min_filter == sgl.GL_NEAREST_MIPMAP_LINEAR                # GL's default
     assert sgl.glGetError() == sgl.GL_NO_ERROR
