@@ -57,20 +57,21 @@ def _blend(ctx) -> str | None:
     return _BLENDS[func]
 
 
+#: (cull_face, front_face) -> softgl's cull_face, whose front faces are counter-clockwise
+_CULL = {("back", "ccw"): "back", ("front", "ccw"): "front", ("back", "cw"): "front",
+         ("front", "cw"): "back", ("front_and_back", "ccw"): "all", ("front_and_back", "cw"): "all"}
+
+
 def _cull(ctx, prog):
-    if not ctx.flags & CULL_FACE:
-        return None
     if ctx.front_face not in ("ccw", "cw"):
         raise ValueError(f"front_face: expected 'ccw' or 'cw', got {ctx.front_face!r}")
     if ctx.front_face == "cw" and "gl_FrontFacing" in prog.glsl.fragment.builtins_used:
         raise NotImplementedError("softgl.moderngl: front_face 'cw' with a shader reading gl_FrontFacing")
-    faces = {"back": "back", "front": "front"}
-    if ctx.cull_face not in faces and ctx.cull_face != "front_and_back":
+    if not ctx.flags & CULL_FACE:
+        return None
+    if (ctx.cull_face, ctx.front_face) not in _CULL:
         raise ValueError(f"cull_face: expected 'back', 'front' or 'front_and_back', got {ctx.cull_face!r}")
-    if ctx.cull_face == "front_and_back":
-        return "all"
-    flip = {"back": "front", "front": "back"}
-    return faces[ctx.cull_face] if ctx.front_face == "ccw" else flip[ctx.cull_face]
+    return _CULL[ctx.cull_face, ctx.front_face]
 
 
 def _clamped(program: SGProgram) -> SGProgram:
