@@ -628,9 +628,9 @@ def _uniform(ctx, location, values, transpose=False, size=None) -> None:
         a = np.swapaxes(a.reshape(-1, size[0], size[1]), 1, 2)
     a = a.reshape(-1)
     start = element * u.dimension
-    _check(start + a.size <= u._data.size and a.size % u.dimension == 0, 0x0502,
+    _check(start + a.size <= u.components and a.size % u.dimension == 0, 0x0502,
            f"{a.size} values do not fit uniform {u.name!r} from element {element}")
-    u._data[start:start + a.size] = a
+    u.set_components(start, a)
 
 
 def _vector_setter(n: int, name: str):

@@ -32,7 +32,7 @@ def uniform_values(ctx, prog) -> dict:
             continue
         if u.gtype.dims:
             raise NotImplementedError(f"softgl.moderngl: arrays of samplers ({u.name!r})")
-        unit = int(u._data[0])
+        unit = int(u.value)
         tex = ctx.texture_units.get(unit)
         if tex is None:
             continue

@@ -61,6 +61,15 @@ class Uniform:
     def read(self) -> bytes:
         return self._data.tobytes()
 
+    @property
+    def components(self) -> int:
+        """Every component of every element: what ``write`` and ``set_components`` fill."""
+        return self._data.size
+
+    def set_components(self, start: int, values: np.ndarray) -> None:
+        """Components ``start:start + len(values)`` (glUniform* at an array element, §7.6.1)."""
+        self._data[start:start + len(values)] = values
+
     def draw_value(self):
         """The value for softgl.draw's ``uniforms`` (flat, so matrices are column-major)."""
         return self._data.astype(bool) if self.element.base == "bool" else self._data
