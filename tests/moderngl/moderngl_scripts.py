@@ -39,7 +39,7 @@ def textured_quad(mgl, ctx):
     tex.use(3)
     prog["tex"].value = 3
     vao.render(mgl.TRIANGLE_STRIP)
-    return fbo.read(components=4) + fbo.color_attachments[0].read()
+    return fbo.read(components=4) + fbo.color_attachments[0].read() + fbo.read((5, 7, 13, 9), 3)
 
 
 MESH_VS = """#version 330
