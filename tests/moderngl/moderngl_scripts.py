@@ -400,3 +400,35 @@ def instanced_cubes(mgl, ctx):
     vao.render(instances=9)
     ctx.disable(mgl.DEPTH_TEST | mgl.CULL_FACE)
     return fbo.read(components=3)
+
+
+PLANE_VS = """#version 330
+uniform mat4 view_proj;
+in vec3 in_pos;
+in vec2 in_uv;
+out vec2 v_uv;
+void main() { v_uv = in_uv; gl_Position = view_proj * vec4(in_pos, 1.0); }
+"""
+
+
+def mipmapped_plane(mgl, ctx, anisotropy=1.0):
+    """A checkerboard floor to the horizon: build_mipmaps, LINEAR_MIPMAP_LINEAR, REPEAT."""
+    j, i = np.mgrid[0:64, 0:64]
+    board = np.where(((i // 8) + (j // 8)) % 2 == 0, 230, 30).astype(np.uint8)
+    image = np.stack([board, (i * 4).astype(np.uint8), (255 - board // 2).astype(np.uint8)], -1)
+    tex = ctx.texture((64, 64), 3, image.tobytes())
+    tex.build_mipmaps()
+    tex.anisotropy = anisotropy
+    prog = ctx.program(vertex_shader=PLANE_VS, fragment_shader=QUAD_FS)
+    prog["tint"].value = (1.0, 1.0, 1.0, 1.0)
+    view_proj = clip_from_view(60, 1.5, 0.1, 100) @ view_from_world((0.0, 1.0, 0.0), (0.0, 0.6, -4.0))
+    prog["view_proj"].write(view_proj.T.astype(np.float32).tobytes())
+    plane = np.array([[-20, 0, 2, -10, 0], [20, 0, 2, 10, 0], [-20, 0, -60, -10, 30], [20, 0, -60, 10, 30]],
+                     np.float32)
+    vao = ctx.vertex_array(prog, [(ctx.buffer(plane.tobytes()), "3f 2f", "in_pos", "in_uv")])
+    fbo = ctx.simple_framebuffer((96, 64))
+    fbo.use()
+    fbo.clear(0.5, 0.6, 0.9, 1.0)
+    tex.use(0)
+    vao.render(mgl.TRIANGLE_STRIP)
+    return fbo.read(components=3)
