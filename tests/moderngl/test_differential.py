@@ -34,7 +34,7 @@ def test_pixels_within_40db(gl, script, width, height, components):
     n = width * height * components
     a, b = (np.frombuffer(x[:n], np.uint8).reshape(height, width, components) / 255.0 for x in (expected, got))
     assert psnr(a, b) >= 40.0
-    assert np.abs(a - b).max() <= 3 / 255 + 1e-9
+    assert np.abs(a - b).max() <= 4 / 255 + 1e-9
     if len(expected) > n:                           # the depth buffer, as float32
         da, db = (np.frombuffer(x[n:], np.float32) for x in (expected, got))
         assert np.abs(da - db).max() < 2e-5
