@@ -432,3 +432,17 @@ def mipmapped_plane(mgl, ctx, anisotropy=1.0):
     tex.use(0)
     vao.render(mgl.TRIANGLE_STRIP)
     return fbo.read(components=3)
+
+
+def clears(mgl, ctx):
+    """fbo.clear inside the scissor box, ignoring the viewport, and inside a given viewport."""
+    fbo = ctx.simple_framebuffer((4, 4))
+    fbo.use()
+    fbo.clear(0.0, 0.0, 0.0, 1.0)
+    ctx.scissor = (1, 1, 2, 2)
+    fbo.clear(1.0, 1.0, 1.0, 1.0)
+    ctx.viewport = (0, 0, 2, 2)
+    fbo.clear(0.5, 0.5, 0.5, 1.0)
+    fbo.clear(color=(0.25, 0.5, 0.75), viewport=(2, 2, 2, 2))
+    ctx.scissor, ctx.viewport = None, (0, 0, 4, 4)
+    return fbo.read(components=4)

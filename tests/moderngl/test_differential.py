@@ -18,7 +18,7 @@ def _both(gl, script):
 
 
 @pytest.mark.parametrize("script", [scripts.textured_quad, scripts.transform_feedback,
-                                    scripts.state_round_trips, scripts.float_targets])
+                                    scripts.state_round_trips, scripts.float_targets, scripts.clears])
 def test_bytes_identical(gl, script):
     expected, got = _both(gl, script)
     assert got == expected
