@@ -68,7 +68,8 @@ _ENUMS = {
     "GL_NEVER": 0x0200, "GL_LESS": 0x0201, "GL_EQUAL": 0x0202, "GL_LEQUAL": 0x0203,
     "GL_GREATER": 0x0204, "GL_NOTEQUAL": 0x0205, "GL_GEQUAL": 0x0206, "GL_ALWAYS": 0x0207,
     "GL_ZERO": 0, "GL_ONE": 1, "GL_SRC_ALPHA": 0x0302, "GL_ONE_MINUS_SRC_ALPHA": 0x0303,
-    "GL_FUNC_ADD": 0x8006,
+    "GL_FUNC_ADD": 0x8006, "GL_FUNC_SUBTRACT": 0x800A, "GL_FUNC_REVERSE_SUBTRACT": 0x800B,
+    "GL_MIN": 0x8007, "GL_MAX": 0x8008,
     "GL_VENDOR": 0x1F00, "GL_RENDERER": 0x1F01, "GL_VERSION": 0x1F02,
 }
 globals().update(_ENUMS)
@@ -303,6 +304,19 @@ def glBlendFunc(ctx, sfactor, dfactor) -> None:
 
 
 @_gl
+def glBlendEquation(ctx, mode) -> None:
+    ctx.mgl.blend_equation = _enum(mode, (0x8006, 0x800A, 0x800B, 0x8007, 0x8008), "mode")
+
+
+@_gl
+def glIsEnabled(ctx, cap) -> int:
+    if cap in _FLAGS:
+        return int(bool(ctx.mgl.flags & _FLAGS[cap]))
+    states = {0x884F: ctx.mgl.seamless, 0x0C11: ctx.scissor_test}
+    return int(bool(states[_enum(cap, states, "cap")]))
+
+
+@_gl
 def glPixelStorei(ctx, pname, param) -> None:
     _enum(pname, (0x0CF5, 0x0D05), "pname")
     _check(param in (1, 2, 4, 8), 0x0501, f"alignment {param!r} is not 1, 2, 4 or 8")
@@ -408,6 +422,31 @@ def _apply_state(obj: _TextureObject) -> None:
     if tex is not None:
         tex.filter, tex.wrap, tex.border = s.filter, list(s.wrap), s.border
         tex.anisotropy, tex.min_lod, tex.max_lod, tex._max_level = s.anisotropy, s.min_lod, s.max_lod, s._max_level
+
+
+@_gl
+def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type, pixels) -> None:
+    """A rectangle of level 0 of a 2D texture or cube face (§8.6)."""
+    obj = _bound_texture(ctx, target)
+    _check(obj.texture is not None, 0x0502, "the texture has no image (glTexImage2D first)")
+    if level != 0:
+        raise NotImplementedError("softgl.gl: glTexSubImage2D of mip levels other than 0")
+    tex = obj.texture
+    src = _TYPES[_enum(type, _TYPES, "type")]
+    _check(_FORMATS[_enum(format, _FORMATS, "format")] == tex.components, 0x0502,
+           "format must have the texture's components")
+    _check(np.dtype(src) == tex.image.dtype, 0x0502, "type must match the texture's internal format")
+    w, h = tex.size
+    _check(0 <= xoffset and 0 <= yoffset and xoffset + width <= w and yoffset + height <= h, 0x0501,
+           "the rectangle is outside the texture")
+    if isinstance(pixels, np.ndarray):
+        pixels = pixels.astype(src, copy=False)
+    data = unpack("pixels", pixels, (height, width, tex.components), src, ctx.unpack_alignment).tobytes()
+    viewport = (int(xoffset), int(yoffset), int(width), int(height))
+    if target == 0x0DE1:
+        tex.write(data, viewport)
+    else:
+        tex.write(int(target) - 0x8515, data, viewport)
 
 
 _FILTERS = (0x2600, 0x2601, 0x2700, 0x2701, 0x2702, 0x2703)
@@ -700,6 +739,45 @@ def glBufferData(ctx, target, size, data, usage) -> None:
     _check(data is None or len(raw) >= size, 0x0501, f"size {size} is larger than the data ({len(raw)} bytes)")
     ctx.buffers[name] = _mgl.Buffer(ctx.mgl, raw[:int(size)] if data is not None else None,
                                     reserve=0 if data is not None else int(size))
+
+
+@_gl
+def glBufferSubData(ctx, target, offset, size, data) -> None:
+    name = ctx.vaos[ctx.vao]["elements"] if target == 0x8893 else ctx.bound_buffers.get(target, 0)
+    _check(name != 0 and ctx.buffers.get(name) is not None, 0x0502, "no buffer with a data store is bound")
+    raw = np.ascontiguousarray(data).tobytes() if isinstance(data, np.ndarray) else bytes(memoryview(data))
+    _check(offset >= 0 and offset + size <= ctx.buffers[name].size and len(raw) >= size, 0x0501,
+           "offset + size is outside the buffer or the data")
+    ctx.buffers[name].write(raw[:int(size)], int(offset))
+
+
+def _names(args) -> list:
+    """PyOpenGL's glDelete*(names) and C's glDelete*(n, names)."""
+    return [int(n) for n in np.atleast_1d(args[-1])]
+
+
+@_gl
+def glDeleteTextures(ctx, *args) -> None:
+    for name in _names(args):
+        ctx.textures.pop(name, None)
+        for targets in ctx.units.values():
+            for target, bound in list(targets.items()):
+                if bound == name:
+                    targets[target] = 0
+
+
+@_gl
+def glDeleteBuffers(ctx, *args) -> None:
+    for name in _names(args):
+        ctx.buffers.pop(name, None)
+
+
+@_gl
+def glDeleteVertexArrays(ctx, *args) -> None:
+    for name in _names(args):
+        if name:
+            ctx.vaos.pop(name, None)
+            ctx.vao = 0 if ctx.vao == name else ctx.vao
 
 
 @_gl

@@ -116,3 +116,17 @@ def test_uniform_array_elements_and_draw_arrays():
     assert sgl.glGetError() == sgl.GL_NO_ERROR
     with pytest.raises(NotImplementedError, match="POINTS"):
         sgl.glDrawArrays(sgl.GL_POINTS, 0, 3)
+
+
+def test_sub_images_and_deletes():
+    sgl.create_context(2, 2)
+    tex = sgl.glGenTextures(1)
+    sgl.glBindTexture(sgl.GL_TEXTURE_2D, tex)
+    sgl.glPixelStorei(sgl.GL_UNPACK_ALIGNMENT, 1)
+    sgl.glTexImage2D(sgl.GL_TEXTURE_2D, 0, sgl.GL_RGB, 3, 2, 0, sgl.GL_RGB, sgl.GL_UNSIGNED_BYTE, bytes(18))
+    sgl.glTexSubImage2D(sgl.GL_TEXTURE_2D, 0, 1, 1, 2, 1, sgl.GL_RGB, sgl.GL_UNSIGNED_BYTE, bytes(range(1, 7)))
+    assert sgl._current.textures[tex].texture.read() == bytes(12) + bytes(range(1, 7))
+    sgl.glTexSubImage2D(sgl.GL_TEXTURE_2D, 0, 2, 1, 2, 1, sgl.GL_RGB, sgl.GL_UNSIGNED_BYTE, bytes(6))
+    assert sgl.glGetError() == sgl.GL_INVALID_VALUE
+    sgl.glDeleteTextures([tex])
+    assert tex not in sgl._current.textures and sgl.glIsEnabled(sgl.GL_DEPTH_TEST) == 0
