@@ -161,6 +161,15 @@ class _Image(_Sampling):
     def use(self, location=0) -> None:
         self.ctx.bind_texture(location, self)
 
+    @property
+    def swizzle(self) -> str:
+        return "RGBA"
+
+    @swizzle.setter
+    def swizzle(self, value) -> None:
+        if value != "RGBA":
+            raise NotImplementedError(f"softgl.moderngl: texture swizzle {value!r} (RGBA only)")
+
     def changed(self) -> None:
         self._sg = None
 
