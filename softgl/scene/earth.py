@@ -21,7 +21,7 @@ from ..io import read_image
 from ..texture import formats, mipmaps, textures
 from . import mesh, procedural, transforms
 from .envmap_scene import FULLSCREEN
-from .frame import Frame, Pass, render_frame
+from .frame import Frame, Pass, check_shaders, render_frame, with_shaders
 from .environments import starfield_cube
 
 DEFAULT_EFFECTS = ("day", "night", "specular", "clouds", "bump", "atmosphere")
@@ -58,6 +58,7 @@ class EarthScene:
     cloud_shadow_length: float = 0.004
     night_lights: str | None = None
     clouds_image: str | None = None
+    shaders: str = "python"                  # "glsl": the GLSL twins; or a .glsl file in their layout
     stats: dict = field(default_factory=dict, repr=False)
     notes: list = field(default_factory=list, repr=False)
 
@@ -66,6 +67,7 @@ class EarthScene:
             self.effects = available_effects(DEFAULT_EFFECTS, self.night_lights, self.notes)
 
     def validate(self) -> None:
+        check_shaders(self.shaders)
         unknown = sorted(set(self.effects) - set(shader.EFFECTS))
         if unknown:
             raise ValueError(f"effects: unknown effect {', '.join(unknown)}; "
@@ -194,7 +196,7 @@ def build_frame(scene: EarthScene, samplers: dict | None = None, view=None) -> F
         passes.append(Pass("halo", sg.Program(vertex=shader.vertex, fragment=shader.halo_fragment),
                            "earth", ("VERTEX", "FRAGMENT_HALO"), shell, sphere.indices,
                            cull_face="front", blend="additive"))
-    return Frame(scene.width, scene.height, uniforms, passes)
+    return with_shaders(Frame(scene.width, scene.height, uniforms, passes), scene.shaders)
 
 
 def render(scene: EarthScene) -> np.ndarray:

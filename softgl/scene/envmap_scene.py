@@ -10,7 +10,7 @@ import softgl as sg
 from shaders_py import envmap as shader
 
 from . import environments, mesh, transforms
-from .frame import Frame, Pass, render_frame
+from .frame import Frame, Pass, check_shaders, render_frame, with_shaders
 
 TRILINEAR = sg.Sampler(min_filter=sg.LINEAR_MIPMAP_LINEAR, mag_filter=sg.LINEAR,
                        wrap_s=sg.CLAMP_TO_EDGE, wrap_t=sg.CLAMP_TO_EDGE, seamless=True)
@@ -42,9 +42,11 @@ class EnvmapScene:
     camera_elevation: float = 12.0
     camera_distance: float = 3.6
     fov: float = 50.0
+    shaders: str = "python"                  # "glsl": the GLSL twins; or a .glsl file in their layout
     stats: dict = field(default_factory=dict, repr=False)
 
     def validate(self) -> None:
+        check_shaders(self.shaders)
         unknown = sorted(set(self.effects) - set(shader.EFFECTS))
         if unknown:
             raise ValueError(f"effects: unknown effect {', '.join(unknown)}; "
@@ -100,7 +102,7 @@ def build_frame(scene: EnvmapScene) -> Frame:
         # last, at the far plane: the early depth test skips the sky behind the object
         passes.append(Pass("skybox", sg.Program(vertex=shader.skybox_vertex, fragment=shader.skybox_fragment),
                            "envmap", ("VERTEX_SKYBOX", "FRAGMENT_SKYBOX"), {"a_ndc": FULLSCREEN}))
-    return Frame(scene.width, scene.height, uniforms, passes)
+    return with_shaders(Frame(scene.width, scene.height, uniforms, passes), scene.shaders)
 
 
 def render(scene: EnvmapScene) -> np.ndarray:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 
 import numpy as np
 
@@ -52,15 +53,30 @@ class Frame:
         return {k: v for k, v in merged.items() if isinstance(v, (sg.sampler2D, sg.samplerCube))}
 
 
-def with_glsl_shaders(frame: Frame, compile="auto") -> Frame:
-    """The same frame with every pass's program translated from its GLSL twin (softgl.frontend)."""
+def with_glsl_shaders(frame: Frame, compile="auto", source: str | None = None) -> Frame:
+    """The same frame with every pass's program translated from GLSL (softgl.frontend):
+    each pass's twin in shaders_py/, or ``source``, a file's text in the twins' layout
+    (one ``#ifdef`` block per stage define, the effects as ``EFFECT_*`` defines)."""
     from shaders_py import glsl_stage
 
     passes = [replace(p, program=sg.Program.from_glsl(
-        glsl_stage(p.glsl, p.glsl_defines[0], p.effect_defines),
-        glsl_stage(p.glsl, p.glsl_defines[1], p.effect_defines), compile=compile))
+        glsl_stage(p.glsl, p.glsl_defines[0], p.effect_defines, source),
+        glsl_stage(p.glsl, p.glsl_defines[1], p.effect_defines, source), compile=compile))
         for p in frame.passes]
     return replace(frame, passes=passes, timings={})
+
+
+def check_shaders(shaders: str) -> None:
+    """A scene's ``shaders`` option: "python", "glsl" (the twins) or a GLSL file's path."""
+    if shaders not in ("python", "glsl") and not (shaders.endswith(".glsl") and Path(shaders).is_file()):
+        raise ValueError(f"shaders: expected 'python', 'glsl' or an existing .glsl file, got {shaders!r}")
+
+
+def with_shaders(frame: Frame, shaders: str) -> Frame:
+    """The frame with the shaders a scene's ``shaders`` option names (see check_shaders)."""
+    if shaders == "python":
+        return frame
+    return with_glsl_shaders(frame, source=None if shaders == "glsl" else Path(shaders).read_text())
 
 
 def render_frame(frame: Frame, stats: dict | None = None) -> np.ndarray:

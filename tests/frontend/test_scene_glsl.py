@@ -37,3 +37,19 @@ def test_glsl_envmap_on_softgl_matches_llvmpipe_running_the_same_source(gl):
     scene = envmap_scene.EnvmapScene(width=96, height=96, environment_size=64)
     frame = with_glsl_shaders(envmap_scene.build_frame(scene), compile=False)
     assert psnr(LlvmpipeFrame(frame).render(), render_frame(frame)) >= 40.0
+
+
+def test_render_a_toml_scene_with_the_users_glsl_file(tmp_path):
+    from shaders_py import glsl_source
+    from softgl.cli import main
+    from softgl.io import read_image
+
+    src = glsl_source("envmap").replace("fColor = vec4(mix(rgb, reflected, weight), 1.0);",
+                                        "fColor = vec4(1.0, 0.0, 0.0, 1.0);")
+    assert "vec4(1.0, 0.0, 0.0, 1.0)" in src
+    (tmp_path / "red.glsl").write_text(src)
+    (tmp_path / "red.toml").write_text(f'scene = "envmap"\nshaders = "{tmp_path / "red.glsl"}"\n')
+    out = tmp_path / "red.png"
+    assert main(["render", str(tmp_path / "red.toml"), "--size", "48x48", "-o", str(out), "--quiet"]) == 0
+    img = read_image(str(out))
+    assert (img[24, 24, :3] == [255, 0, 0]).all()         # the object, shaded by the user's file
