@@ -356,6 +356,8 @@ def mul(a, b, kind=None):
     if isinstance(m, Sym):
         raise Unsupported("a per-fragment matrix")
     m = np.asarray(m, np.float32)
+    if m.ndim == 3 and m.shape[0] == 1:    # aligned with the fragment axis: one matrix for all
+        m = m[0]
     if m.ndim != 2:
         raise Unsupported(f"mul with a {m.shape} array of matrices")
     cols, rows = m.shape

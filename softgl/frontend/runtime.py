@@ -285,30 +285,6 @@ def scalar_to_matrix(s):
     return s[:, :, None]
 
 
-def mat_vec(m, v):
-    """``m * v``: (N, C, R) x (N, C) -> (N, R), summed in column order."""
-    acc = m[:, 0] * v[:, 0:1]
-    for c in range(1, m.shape[1]):
-        acc = acc + m[:, c] * v[:, c:c + 1]
-    return acc
-
-
-def vec_mat(v, m):
-    """``v * m``: (N, R) x (N, C, R) -> (N, C), each a dot product with a column."""
-    cols = []
-    for c in range(m.shape[1]):
-        acc = v[:, 0:1] * m[:, c, 0:1]
-        for r in range(1, m.shape[2]):
-            acc = acc + v[:, r:r + 1] * m[:, c, r:r + 1]
-        cols.append(acc)
-    return np.concatenate(cols, axis=1)
-
-
-def mat_mat(a, b):
-    """``a * b``: (N, K, R) x (N, C, K) -> (N, C, R)."""
-    return np.stack([mat_vec(a, b[:, c]) for c in range(b.shape[1])], axis=1)
-
-
 def idiv(a, b):
     """Integer division, truncating toward zero (§5.9); x / 0 is undefined: 0 here."""
     a64, b64 = a.astype(np.int64), b.astype(np.int64)

@@ -814,15 +814,15 @@ class Translator:
             if op == "*" and at.is_matrix and bt.is_matrix:
                 if at.shape[0] != bt.shape[1]:
                     self.error(bad, node)
-                return f"_rt.mat_mat({a}, {b})", GType(at.base, (bt.shape[0], at.shape[1]))
+                return f"{self.builtin_function('mul', node)}({a}, {b}, kind='mat*mat')", GType(at.base, (bt.shape[0], at.shape[1]))
             if op == "*" and at.is_matrix and bt.is_vector:
                 if bt.shape[0] != at.shape[0]:
                     self.error(bad, node)
-                return f"_rt.mat_vec({a}, {b})", vec(at.base, at.shape[1])
+                return f"{self.builtin_function('mul', node)}({a}, {b}, kind='mat*vec')", vec(at.base, at.shape[1])
             if op == "*" and at.is_vector and bt.is_matrix:
                 if at.shape[0] != bt.shape[1]:
                     self.error(bad, node)
-                return f"_rt.vec_mat({a}, {b})", vec(at.base, bt.shape[0])
+                return f"{self.builtin_function('mul', node)}({a}, {b}, kind='vec*mat')", vec(at.base, bt.shape[0])
             if at.is_scalar:
                 a, t = f"_rt.scalar_to_matrix({a})", bt
             elif bt.is_scalar:
@@ -1079,7 +1079,8 @@ class Translator:
             if self.stage != "vertex":
                 self.error("ftransform() is only available in vertex shaders", e)
             self.builtins_used.update(("gl_ModelViewProjectionMatrix", "gl_Vertex"))
-            return "_rt.mat_vec(G.gl_ModelViewProjectionMatrix, G.gl_Vertex)", sig.ret
+            mul = self.builtin_function("mul", e)
+            return f"{mul}(G.gl_ModelViewProjectionMatrix, G.gl_Vertex, kind='mat*vec')", sig.ret
         fn = self.builtin_function(name, e)
         call = f"{fn}({', '.join(ins)})"
         if not any(sig.outs):
