@@ -158,6 +158,13 @@ class Parser:
         t = self.expect("struct")
         name = self.ident().text if self.tok.kind == "id" and not self.at("{") else f"struct@{t.line}:{t.col}"
         self.structs.add(name)
+        members = self.members()
+        if not members:
+            self.error(f"struct '{name}' has no members", t)
+        return A.StructDef(t.line, t.col, name, members)
+
+    def members(self) -> list:
+        """``{ type name[dims], ...; ... }`` of a struct or an interface block."""
         self.expect("{")
         members = []
         while not self.accept("}"):
@@ -169,9 +176,7 @@ class Parser:
                 if not self.accept(","):
                     break
             self.expect(";")
-        if not members:
-            self.error(f"struct '{name}' has no members", t)
-        return A.StructDef(t.line, t.col, name, members)
+        return members
 
     # ----- expressions -----
     def expression(self) -> A.Expr:
@@ -412,17 +417,7 @@ class Parser:
 
     def interface_block(self, t, quals) -> A.InterfaceBlock:
         name = self.ident().text
-        self.expect("{")
-        members = []
-        while not self.accept("}"):
-            mq, layout = self.qualifiers()
-            spec = self.type_spec(mq, layout)
-            while True:
-                n = self.ident()
-                members.append((spec, n.text, self.array_dims(), n))
-                if not self.accept(","):
-                    break
-            self.expect(";")
+        members = self.members()
         inst, dims = None, []
         if self.tok.kind == "id":
             inst = self.ident().text

@@ -273,12 +273,19 @@ class Translator:
             return self.global_decl(d)
         self.error("unexpected declaration", d)
 
+    def declares_variables(self, d: A.Decl) -> bool:
+        """Declare the struct type a declaration defines; False for one that declares no
+        variables (a precision or qualifier-only statement)."""
+        if d.type.name in ("precision", "qualifier"):
+            return False
+        if d.type.struct is not None:
+            self.struct_type(d.type.struct)
+        return True
+
     def global_decl(self, d: A.Decl):
         spec = d.type
-        if spec.name in ("precision", "qualifier"):
+        if not self.declares_variables(d):
             return
-        if spec.struct is not None:
-            self.struct_type(spec.struct)
         quals = set(spec.qualifiers)
         storage = "global"
         for q, s in (("uniform", "uniform"), ("attribute", "in"), ("varying", "in" if self.stage == "fragment" else "out"),
@@ -485,10 +492,8 @@ class Translator:
 
     def local_decl(self, d: A.Decl):
         spec = d.type
-        if spec.name in ("precision", "qualifier"):
+        if not self.declares_variables(d):
             return
-        if spec.struct is not None:
-            self.struct_type(spec.struct)
         if "uniform" in spec.qualifiers or "in" in spec.qualifiers or "out" in spec.qualifiers:
             self.error("storage qualifiers are not allowed on local variables", d)
         for dec in d.declarators:
