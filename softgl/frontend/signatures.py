@@ -209,6 +209,11 @@ class Signature:
     def __init__(self, name, ret, params, outs):
         self.name, self.ret, self.params, self.outs = name, ret, tuple(params), tuple(outs)
 
+    @property
+    def directions(self) -> tuple:
+        """"in" or "out" per parameter, as a user function's (scope.UserFunction)."""
+        return tuple("out" if o else "in" for o in self.outs)
+
     def __repr__(self):
         ps = ", ".join(("out " if o else "") + str(p) for p, o in zip(self.params, self.outs))
         return f"{self.ret} {self.name}({ps})"

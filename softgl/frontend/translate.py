@@ -952,7 +952,7 @@ class Translator:
             var = self.scopes.lookup(e.name)
             if var is None:
                 self.expr_Ident(e)
-            if var.storage in ("uniform", "const", "in") and not (var.storage == "in" and self.stage == "vertex" and False):
+            if var.storage in ("uniform", "const", "in"):
                 self.error(f"cannot assign to '{e.name}' ({'a ' + var.storage if var.storage != 'in' else 'a shader input'})", e)
             if var.name.startswith("gl_"):
                 self.builtins_used.add(var.name)
@@ -1019,7 +1019,7 @@ class Translator:
             return exact[0]
 
         def fits(c):
-            dirs = getattr(c, "directions", None) or ["out" if o else "in" for o in c.outs]
+            dirs = c.directions
             return len(c.params) == len(types) and all(
                 (d == "in" or converts(p, a, self.version)) and (d == "out" or converts(a, p, self.version))
                 for a, p, d in zip(types, c.params, dirs))
