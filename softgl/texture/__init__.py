@@ -7,6 +7,7 @@ from .binding import sampler2D, samplerCube
 from .lookup import (texelFetch, texelFetchOffset, texture, textureGrad, textureGradOffset, textureLod,
                      textureLodOffset, textureOffset, textureProj, textureProjGrad, textureProjLod,
                      textureQueryLevels, textureSize)
+from .masked import texture_where
 from .sampler import Sampler
 from .textures import Texture2D, TextureCube
 from .verify import verify
@@ -14,4 +15,4 @@ from .verify import verify
 __all__ = ["Texture2D", "TextureCube", "Sampler", "sampler2D", "samplerCube", "texture",
            "textureLod", "textureGrad", "texelFetch", "textureSize", "textureProj", "textureProjLod",
            "textureProjGrad", "textureQueryLevels", "texelFetchOffset", "textureOffset",
-           "textureLodOffset", "textureGradOffset", "verify"]
+           "textureLodOffset", "textureGradOffset", "texture_where", "verify"]
