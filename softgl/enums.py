@@ -41,3 +41,20 @@ def parse_enum(argument: str, value, allowed: tuple[int, ...]) -> int:
         names = ", ".join(NAMES[a] for a in allowed)
         raise ValueError(f"{argument}: unknown value {value!r}; expected one of {names}")
     return int(code)
+
+
+#: The comparison functions of the depth test (GL 4.6 §17.3.4) and of depth-texture
+#: comparison (§8.23.1), in GL's enum order GL_NEVER = 0x0200 ... GL_ALWAYS = 0x0207.
+COMPARE_FUNCS = ("never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always")
+GL_NEVER = 0x0200
+
+
+def compare_func_code(argument: str, value) -> int:
+    """The index 0..7 of a comparison function (a name of COMPARE_FUNCS or its GL enum);
+    ValueError naming ``argument`` otherwise."""
+    if isinstance(value, str) and value.lower() in COMPARE_FUNCS:
+        return COMPARE_FUNCS.index(value.lower())
+    if isinstance(value, int) and not isinstance(value, bool) and GL_NEVER <= value <= GL_NEVER + 7:
+        return int(value) - GL_NEVER
+    raise ValueError(f"{argument}: expected one of {', '.join(COMPARE_FUNCS)} or a GL enum "
+                     f"0x0200..0x0207, got {value!r}")

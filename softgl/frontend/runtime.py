@@ -17,6 +17,7 @@ from .. import glsl as _glsl
 from ..glsl._trace import Traced, Unsupported
 from ..texture import lookup as _lookup
 from ..texture.masked import texture_where
+from ..texture.shadow import depth_mode_vec4, texture_shadow
 
 # While softgl.compile traces a shader, per-fragment values are symbolic (Traced, with no
 # fragment axis) and uniform values stay numpy arrays; every helper below takes both.
@@ -374,6 +375,19 @@ def texture(m, lanes, function, sampler, coords, extra=(), offset=None, bias=Non
         fixed["bias"] = bias[idx]
     out[idx] = fn(sampler, coords[idx], *[e if isinstance(e, int) else e[idx] for e in extra], **fixed)
     return out
+
+
+def shadow(m, lanes, sampler, coords, bias=None, lod=None, legacy=False):
+    """A depth-comparison lookup (softgl.texture.shadow): (N, 1), or the compatibility
+    ``shadow2D*`` vec4 of the sampler's depth mode (``legacy``). Where the mask is partial
+    every invocation compares (an implicit LOD needs whole quads) and the result merges."""
+    if _traced(m, coords, bias, lod):
+        raise Unsupported("depth-comparison lookups in the compiler")
+    coords = _broadcast(coords, lanes)
+    r = texture_shadow(sampler, coords, None if bias is None else _broadcast(bias, lanes),
+                       None if lod is None else _broadcast(lod, lanes))
+    out = depth_mode_vec4(sampler, r) if legacy else r
+    return merge(m, out, np.zeros_like(out)) if m is not True else out
 
 
 def texture_size(sampler, lod):

@@ -40,6 +40,8 @@ _TEXTURE = {
     "texelFetch": ("texelFetch", False, False), "texelFetchOffset": ("texelFetchOffset", False, True),
     "textureOffset": ("textureOffset", False, True), "textureLodOffset": ("textureLodOffset", False, True),
     "textureGradOffset": ("textureGradOffset", False, True),
+    "shadow2D": ("texture", False, False), "shadow2DProj": ("texture", True, False),
+    "shadow2DLod": ("textureLod", False, False), "shadow2DProjLod": ("textureLod", True, False),
 }
 _DERIVATIVES = {"dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse", "dFdyCoarse",
                 "fwidthFine", "fwidthCoarse"}
@@ -1113,10 +1115,10 @@ class Translator:
         if not args or not args[0][1].is_sampler:
             self.error(f"{name}() needs a sampler as its first argument", e)
         st = args[0][1]
-        if st.name not in ("sampler2D", "samplerCube"):
+        if st.name not in ("sampler2D", "samplerCube", "sampler2DShadow"):
             self.unsupported(f"texture lookups on {st.name}", e)
         types = [t for _, t in args]
-        wants = {"sampler2D": "vec2", "samplerCube": "vec3"}[st.name]
+        wants = {"sampler2D": "vec2", "samplerCube": "vec3", "sampler2DShadow": "vec3"}[st.name]
         if name in ("texture", "textureLod", "textureGrad") and len(types) > 1 and str(types[1]) != wants:
             self.error(f"{name}({st.name}, ...) takes a {wants} coordinate, got '{types[1]}'", e.args[1])
         sig = self.overload(e, BUILTINS[name], types, repr)
@@ -1127,6 +1129,13 @@ class Translator:
             return f"_rt.texture_levels({codes[0]})", sig.ret
         lookup, projective, offset = _TEXTURE[name]
         coords, extra, keywords = codes[1], codes[2:], ""
+        if st.name == "sampler2DShadow":     # depth comparison (§8.9.2); shadow2D* give a vec4
+            if projective:
+                coords = f"({coords}[:, 0:3] / {coords}[:, 3:4])"
+            level = "lod" if lookup == "textureLod" else "bias"
+            arg = f", {level}={extra[0]}" if extra else ""
+            return (f"_rt.shadow({self.mask}, G._n, {codes[0]}, {coords}{arg}, "
+                    f"legacy={name.startswith('shadow')})"), sig.ret
         if projective:
             w = 2 if sig.params[1].shape == (3,) else 3
             coords = f"({coords}[:, 0:2] / {coords}[:, {w}:{w + 1}])"

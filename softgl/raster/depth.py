@@ -9,20 +9,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..enums import COMPARE_FUNCS, compare_func_code
 from ..numba_config import njit
 
 NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(0x0200, 0x0208)
-DEPTH_FUNCS = ("never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always")
+DEPTH_FUNCS = COMPARE_FUNCS
 
 
 def depth_func_code(depth_func) -> int:
     """Return the index 0..7 of ``depth_func`` (a name of DEPTH_FUNCS or a GL enum)."""
-    if isinstance(depth_func, str) and depth_func.lower() in DEPTH_FUNCS:
-        return DEPTH_FUNCS.index(depth_func.lower())
-    if isinstance(depth_func, (int, np.integer)) and NEVER <= depth_func <= ALWAYS:
-        return int(depth_func) - NEVER
-    raise ValueError(f"depth_func: expected one of {', '.join(DEPTH_FUNCS)} or a GL enum "
-                     f"0x0200..0x0207, got {depth_func!r}")
+    return compare_func_code("depth_func", int(depth_func) if isinstance(depth_func, np.integer) else depth_func)
 
 
 @njit

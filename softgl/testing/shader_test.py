@@ -21,7 +21,7 @@ from .. import raster
 from ..frontend.errors import GLSLError
 from ..frontend.program import GLSLProgram, sampler_names, uniform_type
 from ..frontend.translate import Unsupported
-from ..texture import Sampler, Texture2D, sampler2D
+from ..texture import Sampler, Texture2D, sampler2D, sampler2DShadow
 
 WINDOW = 250
 TOLERANCE = 3.0 / 256.0
@@ -136,6 +136,7 @@ class Runner:
         self.current_color = (1.0, 1.0, 1.0, 1.0)
         self.textures: dict = {}
         self.params: dict = {}
+        self.depth: dict = {}                # unit -> compare state of a depth texture
         self.compile = compile_shaders
         self.program = self.link()
 
@@ -168,6 +169,8 @@ class Runner:
     def sampler(self, unit):
         tex, state = self.textures[unit]
         state = dict(state, **self.params.get(unit, {}))
+        if unit in self.depth:
+            return sampler2DShadow(tex, Sampler(**state), **self.depth[unit])
         return sampler2D(tex, Sampler(**state))
 
     def draw(self, attributes: dict, tris):
@@ -328,6 +331,14 @@ class Runner:
             self.textures[unit] = (Texture2D((img * 255).astype(np.uint8)),
                                    dict(min_filter="nearest", mag_filter="nearest",
                                         wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
+        elif m(r"texture shadow2D (\d+) \(", cmd):
+            # piglit's depth texture: depth x / (w - 1) in every row; compare GREATER, NEAREST
+            unit, w, h = (int(x) for x in _floats(cmd[len("texture shadow2D"):])[:3])
+            depth = np.tile(np.arange(w, dtype=np.float32) / (w - 1), (h, 1))[..., None]
+            self.textures[unit] = (Texture2D(depth), dict(
+                min_filter="nearest", mag_filter="nearest", wrap_s="clamp_to_edge",
+                wrap_t="clamp_to_edge"))
+            self.depth[unit] = {"compare_func": "greater"}
         elif m(r"texture miptree (\d+)", cmd):
             # piglit's miptree: 8x8 with levels 0-3 solid red, green, blue, white
             levels = [np.tile(np.uint8(c), (8 >> d, 8 >> d, 1)) for d, c in
@@ -351,12 +362,15 @@ class Runner:
                                         wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
         elif m(r"texparameter 2D ", cmd):
             words = cmd.split()
+            unit = max(self.textures) if self.textures else 0
+            if words[2] in ("compare_func", "depth_mode") and unit in self.depth:
+                self.depth[unit][words[2]] = words[3]
+                return
             key = {"min": "min_filter", "mag": "mag_filter", "wrap_s": "wrap_s", "wrap_t": "wrap_t",
                    "lod_bias": "lod_bias", "min_lod": "min_lod", "max_lod": "max_lod"}.get(words[2])
             if key is None:
                 raise Skip(f"texparameter {words[2]}")
             value = float(words[3]) if key.endswith(("lod", "bias")) else words[3]
-            unit = max(self.textures) if self.textures else 0
             self.params.setdefault(unit, {})[key] = value
         elif m(r"color ", cmd):
             self.current_color = tuple(_floats(cmd)[:4])

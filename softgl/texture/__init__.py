@@ -9,10 +9,11 @@ from .lookup import (texelFetch, texelFetchOffset, texture, textureGrad, texture
                      textureQueryLevels, textureSize)
 from .masked import texture_where
 from .sampler import Sampler
+from .shadow import sampler2DShadow, texture_shadow
 from .textures import Texture2D, TextureCube
 from .verify import verify
 
 __all__ = ["Texture2D", "TextureCube", "Sampler", "sampler2D", "samplerCube", "texture",
            "textureLod", "textureGrad", "texelFetch", "textureSize", "textureProj", "textureProjLod",
            "textureProjGrad", "textureQueryLevels", "texelFetchOffset", "textureOffset",
-           "textureLodOffset", "textureGradOffset", "texture_where", "verify"]
+           "textureLodOffset", "textureGradOffset", "texture_where", "sampler2DShadow", "texture_shadow", "verify"]
