@@ -17,6 +17,7 @@ RENDER_EXAMPLES = """examples:
   softgl render earth -o earth.png --size 1024x768 --set time_of_day=18
   softgl render envmap --object torus --effects skybox,reflect -o torus.png
   softgl render orbit --list
+  softgl render earth --frames 48 --set time_of_day=0:23.5 -o day/frame_%04d.png --preview day.gif
 """
 
 
@@ -46,6 +47,16 @@ def _width_height(text: str) -> tuple[int, int | None]:
     if w <= 0 or (h is not None and h <= 0):
         raise argparse.ArgumentTypeError(f"width and height must be positive, got {text!r}")
     return w, h
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"expected a positive whole number, got {text!r}")
+    return value
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -117,7 +128,11 @@ def _cache(args) -> None:
         _print_caches()
 
 
-def _render(args) -> None:
+def _render(args) -> int | None:
+    from . import frames
+
+    if frames.is_sequence(args):
+        return frames.render_command(args)
     from .scene.render import render_command
 
     render_command(args)
@@ -170,6 +185,18 @@ def _render_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="set a scene option, e.g. --set time_of_day=18")
     p.add_argument("--list", action="store_true", help="print the scene's effects and options with defaults")
+    sequence = p.add_argument_group("sequences (animations and sweeps, rendered on Dask)")
+    sequence.add_argument("--frames", type=_positive_int, default=None, metavar="N",
+                          help="render N frames; --set KEY=START:STOP moves an option linearly (both ends "
+                               "included), --set KEY=a,b,c gives one value per frame; -o takes a pattern "
+                               "such as out/frame_%%04d.png (default SCENE_%%04d.png); existing frames are skipped")
+    sequence.add_argument("--scheduler", default=None, metavar="threads|processes|ADDRESS",
+                          help="where frames run: a local cluster of one worker process per core (processes, "
+                               "the default), threads of this process, or an existing dask scheduler "
+                               "(tcp://host:8786)")
+    sequence.add_argument("--preview", default=None, metavar="OUT.gif|OUT.mp4",
+                          help="also write the frames as an animation (imageio; .mp4 needs imageio-ffmpeg)")
+    sequence.add_argument("--fps", type=float, default=24.0, help="frames per second of --preview (default 24)")
 
 
 def _bench_arguments(p: argparse.ArgumentParser) -> None:

@@ -35,6 +35,11 @@ def set_quiet(quiet: bool) -> None:
     _quiet = bool(quiet)
 
 
+def is_quiet() -> bool:
+    """Whether :func:`set_quiet` silenced the notices and progress displays."""
+    return _quiet
+
+
 def say(message: str) -> None:
     """Print one line to stderr, unless quiet."""
     if not _quiet:
@@ -90,6 +95,16 @@ def task(description: str, total: int | None = None):
     finally:
         _active.reset(token)
         t.close()
+
+
+@contextlib.contextmanager
+def hidden():
+    """No progress display from the enclosed code (this thread or task), e.g. one frame of a sequence a caller reports."""
+    token = _active.set(_Task("", None, shown=False))
+    try:
+        yield
+    finally:
+        _active.reset(token)
 
 
 @contextlib.contextmanager

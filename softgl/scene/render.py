@@ -7,6 +7,14 @@ A TOML scene file names a built-in scene and sets its options::
     time_of_day = 18.5
     width = 800
     height = 600
+
+A ``[frames]`` table makes it a sequence (:mod:`softgl.frames`)::
+
+    [frames]
+    count = 24
+    time_of_day = "0:23"             # 0, 1, ..., 23: from start to stop, both included
+    camera_latitude = [0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22,    # or one value per frame
+                       24, 22, 20, 18, 16, 14, 12, 10, 8, 6, 4, 2]
 """
 from __future__ import annotations
 
@@ -74,8 +82,8 @@ def scenes_help() -> str:
     return "\n".join(lines)
 
 
-def _coerce(cls, key: str, value):
-    """Convert ``value`` (from TOML or a ``--set`` string) to the type of field ``key``."""
+def option_type(cls, key: str):
+    """The type of scene option ``key`` of options class ``cls`` (``X`` for ``X | None``); ValueError if unknown."""
     fields = {f.name for f in _options(cls)}
     if key not in fields:
         close = difflib.get_close_matches(key, fields, n=1)
@@ -83,9 +91,15 @@ def _coerce(cls, key: str, value):
         raise ValueError(f"unknown scene option {key!r}; {hint}options are {', '.join(sorted(fields))}")
     kind = typing.get_type_hints(cls)[key]
     if typing.get_origin(kind) in (typing.Union, types.UnionType):   # "X | None"
-        if value in ("", "none", None):
-            return None
         kind = next(a for a in typing.get_args(kind) if a is not type(None))
+    return kind
+
+
+def _coerce(cls, key: str, value):
+    """Convert ``value`` (from TOML or a ``--set`` string) to the type of field ``key``."""
+    kind = option_type(cls, key)
+    if value in ("", "none", None) and kind is not typing.get_type_hints(cls)[key]:
+        return None
     if typing.get_origin(kind) is tuple:
         items = value.split(",") if isinstance(value, str) else list(value)
         item_type = typing.get_args(kind)[0]
@@ -102,43 +116,54 @@ def _coerce(cls, key: str, value):
         raise ValueError(f"scene option {key}: cannot read {value!r} as {kind.__name__}") from None
 
 
+def scene_settings(name_or_file: str) -> tuple[str, dict, dict]:
+    """(built-in scene name, options set by the file, its ``[frames]`` table) of a name or a TOML file.
+
+    A built-in name sets no options and has no ``[frames]`` table.
+    """
+    if not name_or_file.endswith(".toml"):
+        if name_or_file not in _scenes():
+            raise ValueError(f"unknown scene {name_or_file!r}; built-in scenes are {', '.join(_scenes())}")
+        return name_or_file, {}, {}
+    path = Path(name_or_file)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such scene file")
+    try:
+        settings = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{path}: malformed TOML ({exc})") from None
+    name = settings.pop("scene", None)
+    if name is None:
+        raise ValueError(f"{path}: missing 'scene = \"earth\"' (or another built-in scene name)")
+    if name not in _scenes():
+        raise ValueError(f"{path}: unknown scene {name!r}; built-in scenes are {', '.join(_scenes())}")
+    frames = settings.pop("frames", {})
+    if not isinstance(frames, dict):
+        raise ValueError(f"{path}: 'frames' must be a table ([frames] with count = N and the swept options)")
+    try:
+        settings = {k: _coerce(_scenes()[name][0], k, v) for k, v in settings.items()}
+    except ValueError as exc:
+        raise ValueError(f"{path}: {exc}") from None
+    return name, settings, frames
+
+
 def build_scene(name_or_file: str, options: dict):
     """The scene object and its render function, from a built-in name or a TOML file, with ``options`` applied."""
-    scenes = _scenes()
-    settings = {}
-    if name_or_file.endswith(".toml"):
-        path = Path(name_or_file)
-        if not path.is_file():
-            raise FileNotFoundError(f"{path}: no such scene file")
-        try:
-            settings = tomllib.loads(path.read_text())
-        except tomllib.TOMLDecodeError as exc:
-            raise ValueError(f"{path}: malformed TOML ({exc})") from None
-        name = settings.pop("scene", None)
-        if name is None:
-            raise ValueError(f"{path}: missing 'scene = \"earth\"' (or another built-in scene name)")
-    else:
-        name = name_or_file
-    if name not in scenes:
-        raise ValueError(f"unknown scene {name!r}; built-in scenes are {', '.join(scenes)}")
-    cls, render = scenes[name]
-    try:
-        values = {k: _coerce(cls, k, v) for k, v in settings.items()}
-    except ValueError as exc:
-        raise ValueError(f"{name_or_file}: {exc}") from None
-    values.update({k: _coerce(cls, k, v) for k, v in options.items()})
+    name, settings, _ = scene_settings(name_or_file)
+    cls, render = _scenes()[name]
+    values = {**settings, **{k: _coerce(cls, k, v) for k, v in options.items()}}
     scene = cls(**values)
     scene.validate()
     return scene, render
 
 
-def render_command(args) -> None:
-    """Entry point of ``softgl render`` (see softgl.cli)."""
-    if args.list:
-        if args.scene not in _scenes():
-            raise ValueError(f"--list: unknown scene {args.scene!r}; built-in scenes are {', '.join(_scenes())}")
-        print(describe_scene(args.scene))
-        return
+def scene_class(name: str):
+    """The options dataclass of built-in scene ``name``."""
+    return _scenes()[name][0]
+
+
+def command_options(args) -> dict:
+    """The scene options a ``softgl render`` command line sets: ``--set``, ``--effects``, ``--object``, ``--size``."""
     options = {}
     for item in args.set:
         key, sep, value = item.partition("=")
@@ -151,7 +176,17 @@ def render_command(args) -> None:
         options["object"] = args.object
     if args.size is not None:
         options["width"], options["height"] = args.size
-    scene, render = build_scene(args.scene, options)
+    return options
+
+
+def render_command(args) -> None:
+    """Entry point of ``softgl render`` (see softgl.cli)."""
+    if args.list:
+        if args.scene not in _scenes():
+            raise ValueError(f"--list: unknown scene {args.scene!r}; built-in scenes are {', '.join(_scenes())}")
+        print(describe_scene(args.scene))
+        return
+    scene, render = build_scene(args.scene, command_options(args))
     output = args.output or f"{Path(args.scene).stem}.png"
     check_output_path(output)
     started = time.perf_counter()
