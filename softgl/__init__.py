@@ -2,7 +2,8 @@
 
 ``import softgl as sg`` gives the whole public API (see API.md): the GLSL builtins,
 the GL enums, textures and samplers, and the rasterizer; ``sg.io`` (image files) and
-``sg.envmap`` (environment maps) come with it.
+``sg.envmap`` (environment maps) come with it, and ``sg.render_frames`` renders
+sequences on Dask (:mod:`softgl.frames`).
 """
 from .enums import (CLAMP_TO_BORDER, CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR,
                     LINEAR_MIPMAP_NEAREST, MIRROR_CLAMP_TO_EDGE, MIRRORED_REPEAT, NEAREST,
@@ -14,5 +15,6 @@ from .texture import *  # noqa: F401,F403
 from .frontend import GLSLError, glsl_program
 
 from . import envmap, io  # noqa: E402  sg.io and sg.envmap without a separate import
+from .frames import render_frames  # noqa: E402  sequences on Dask (dask is imported only when frames run)
 
 __version__ = "0.1.0"

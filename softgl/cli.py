@@ -17,7 +17,7 @@ RENDER_EXAMPLES = """examples:
   softgl render earth -o earth.png --size 1024x768 --set time_of_day=18
   softgl render envmap --object torus --effects skybox,reflect -o torus.png
   softgl render orbit --list
-  softgl render earth --frames 48 --set time_of_day=0:23.5 -o day/frame_%04d.png --preview day.gif
+  softgl render earth --frames 48 --set time_of_day=0:23.5 -o day_%04d.png --preview day.gif
 """
 
 

@@ -1,8 +1,8 @@
 """The README's Python snippets and shell commands, and the examples in ``--help``, run as written.
 
 Commands run in a temporary folder holding the files they name (a panorama, an OBJ, a
-scene file), at tiny sizes: ``--size`` becomes 64x64 (16 for conversions) and the orbit's
-cube map 16 texels. ``softgl bench`` commands are only parsed here (each takes minutes;
+scene file), at tiny sizes: ``--size`` becomes 64x64 (16 for conversions), the orbit's
+cube map 16 texels, and a sequence 3 frames. ``softgl bench`` commands are only parsed here (each takes minutes;
 tests/bench runs the suite on tiny frames); ``pip``, ``pytest`` and the benchmark scripts
 are not run.
 """
@@ -43,6 +43,8 @@ def _tiny(argv: list[str]) -> list[str]:
         argv += ["--size", "64x64"] + (["--set", "cube_size=16"] if argv[1] == "orbit" else [])
     if argv[0] == "convert":
         argv += ["--size", "16"]
+    if "--frames" in argv:
+        argv[argv.index("--frames") + 1] = "3"
     return argv
 
 
@@ -57,7 +59,7 @@ def workdir(tmp_path, monkeypatch):
 
 
 def test_the_readme_has_the_commands_this_test_expects():
-    assert len(README_COMMANDS) >= 15 and len(HELP_COMMANDS) == 3
+    assert len(README_COMMANDS) >= 15 and len(HELP_COMMANDS) == 4
     assert any(c.startswith("softgl convert") for c in README_COMMANDS)
 
 
@@ -78,7 +80,7 @@ def test_command_runs_as_written(workdir, command, capsys):
     elif argv[0] == "render" and "--list" not in argv and not outputs:
         outputs = [Path(argv[1]).stem + ".png"]
     for path in outputs:
-        assert Path(path).is_file(), (command, path)
+        assert Path(path % 0 if "--frames" in argv else path).is_file(), (command, path)
 
 
 def test_tour_runs():
