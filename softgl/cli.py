@@ -205,6 +205,9 @@ def _bench_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("suite", nargs="?", default="filters", choices=SUITES)
     p.add_argument("-o", "--output", default="bench-report", help="report folder")
     p.add_argument("--quick", action="store_true", help="fewer repeats, smaller sizes")
+    p.add_argument("--scheduler", default=None, metavar="threads|processes|ADDRESS",
+                   help="filters: spread scenes x modes over Dask workers, one timing run per worker thread "
+                        "at a time (default: one at a time in this process)")
 
 
 def _convert_arguments(p: argparse.ArgumentParser) -> None:

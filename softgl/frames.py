@@ -147,8 +147,8 @@ def _usable_cores() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
-def _render_frame(name: str, options: dict, backend: str, threads: dict, quiet: bool) -> np.ndarray:
-    """One frame, on a worker: set numba's threads for this host, build the scene, render it."""
+def set_worker_threads(threads: dict[str, int]) -> None:
+    """In a Dask task: numba's threads for this task, from :func:`numba_threads` (a new host: cores / Dask threads)."""
     import numba
     from distributed import get_worker
     from distributed.comm import get_address_host
@@ -156,13 +156,18 @@ def _render_frame(name: str, options: dict, backend: str, threads: dict, quiet: 
     worker = get_worker()
     host_threads = threads.get(get_address_host(worker.address), max(1, _usable_cores() // worker.state.nthreads))
     numba.set_num_threads(min(host_threads, numba.config.NUMBA_NUM_THREADS))
+
+
+def _render_frame(name: str, options: dict, backend: str, threads: dict, quiet: bool) -> np.ndarray:
+    """One frame, on a worker: set numba's threads for this host, build the scene, render it."""
+    set_worker_threads(threads)
     progress.set_quiet(quiet)
     with progress.hidden(), use_backend(backend):
         scene, render = build_scene(name, options)
         return np.asarray(render(scene), dtype=np.float32)
 
 
-def _numba_threads(client) -> dict[str, int]:
+def numba_threads(client) -> dict[str, int]:
     """Numba threads per task on each host: its cores divided by the Dask threads of its workers."""
     from collections import Counter
 
@@ -175,8 +180,8 @@ def _numba_threads(client) -> dict[str, int]:
 
 
 @contextlib.contextmanager
-def _client(scheduler):
-    """A Client for ``scheduler`` (see :func:`render_frames`), closed afterwards if opened here."""
+def client_for(scheduler):
+    """A Client for ``scheduler`` (as :func:`render_frames` takes it), closed afterwards if opened here."""
     try:
         from dask.distributed import Client, LocalCluster, default_client
     except ImportError as exc:
@@ -212,7 +217,8 @@ def _client(scheduler):
                          f"got {scheduler!r}")
 
 
-def _workers_line(client) -> str:
+def workers_line(client) -> str:
+    """``"2 workers, 2 threads (tcp://...)"``: what a Client runs on."""
     workers = client.scheduler_info(n_workers=-1)["workers"].values()
     return f"{len(workers)} workers, {sum(w['nthreads'] for w in workers)} threads ({client.scheduler.address})"
 
@@ -242,9 +248,9 @@ def render_frames(scene: str, frames: int | None = None, *, sweep: dict | None =
     if todo:
         from dask.distributed import as_completed
 
-        with _client(scheduler) as client:
-            progress.say(f"softgl: rendering {len(todo)} frames on {_workers_line(client)}")
-            threads, token = _numba_threads(client), uuid.uuid4().hex[:8]
+        with client_for(scheduler) as client:
+            progress.say(f"softgl: rendering {len(todo)} frames on {workers_line(client)}")
+            threads, token = numba_threads(client), uuid.uuid4().hex[:8]
             futures = {client.submit(_render_frame, name, per_frame[i], backend, threads, progress.is_quiet(),
                                      key=f"softgl-frame-{i:05d}-{token}", pure=False): i for i in todo}
             with progress.task(f"{len(todo)} frames", total=len(todo)) as task:

@@ -25,13 +25,16 @@ def _script(suite: str) -> Path:
 
 
 def bench_command(args) -> None:
-    """Entry of ``softgl bench``: ``args.suite``, ``args.output`` (folder), ``args.quick``."""
+    """Entry of ``softgl bench``: ``args.suite``, ``args.output`` (folder), ``args.quick``, ``args.scheduler``."""
     suite = getattr(args, "suite", "filters") or "filters"
     out = getattr(args, "output", None) or "bench-report"
     quick = bool(getattr(args, "quick", False))
+    scheduler = getattr(args, "scheduler", None)
+    if scheduler is not None and suite != "filters":
+        raise ValueError(f"--scheduler: only the filters suite runs on Dask, not {suite!r}")
     if suite == "filters":
         from .filters import run_filters
-        run_filters(out, quick=quick)
+        run_filters(out, quick=quick, scheduler=scheduler)
     elif suite == "scenes":
         from .scenes import run_scenes
         run_scenes(out, quick=quick)

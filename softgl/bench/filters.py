@@ -35,6 +35,7 @@ checker scene only, so that the suite stays within minutes.
 """
 from __future__ import annotations
 
+import functools
 import os
 import time
 from dataclasses import dataclass, field
@@ -229,9 +230,53 @@ def run_config(scene, config, truth, width, height, repeats, backend="numba") ->
                   rmse, psnr, max_err, flicker, images={"image": img})
 
 
+@functools.lru_cache(maxsize=8)
+def _scene_and_truth(name: str, quick: bool, size: int, spp: int, cache_dir: str):
+    """A scene and its ground truth (from the disk cache), kept by each Dask worker process."""
+    scene = filter_scenes(quick=quick, only=(name,))[0]
+    return scene, SceneTruth(scene, size, size, spp, cache_dir, log=lambda *a: None)
+
+
+def _dask_job(name: str, config_name: str, quick: bool, size: int, spp: int, cache_dir: str, repeats: int,
+              threads: dict) -> Result:
+    """One (scene, configuration) timing run on a Dask worker."""
+    from ..frames import set_worker_threads
+
+    set_worker_threads(threads)
+    scene, truth = _scene_and_truth(name, quick, size, spp, cache_dir)
+    return run_config(scene, next(c for c in CONFIGS if c.name == config_name), truth, size, size, repeats)
+
+
+def _results(jobs, truths, size, repeats, spp, quick, cache_dir, scheduler, meta):
+    """Yield (scene name, Result) of every job, in this process or over Dask workers (``meta`` says how many)."""
+    if scheduler is None:
+        meta["side_by_side"] = 1
+        for scene, config in jobs:
+            yield scene.name, run_config(scene, config, truths[scene.name][1], size, size, repeats)
+        return
+    from dask.distributed import as_completed
+
+    from ..frames import client_for, numba_threads, workers_line
+
+    with client_for(scheduler) as client:
+        workers = client.scheduler_info(n_workers=-1)["workers"].values()
+        meta["side_by_side"] = sum(w["nthreads"] for w in workers)
+        meta["workers"] = workers_line(client)
+        threads = numba_threads(client)
+        futures = {client.submit(_dask_job, scene.name, config.name, quick, size, spp, str(cache_dir), repeats,
+                                 threads, pure=False): scene.name for scene, config in jobs}
+        for future in as_completed(futures):
+            yield futures[future], future.result()
+
+
 def run_filters(out_dir, quick: bool = False, size: int | None = None, scenes=None, repeats=None,
-                spp=None, cache_dir=None, numpy_size=None, log=print) -> dict:
-    """Run the suite and write the report into ``out_dir``; returns the report dict."""
+                spp=None, cache_dir=None, numpy_size=None, log=print, scheduler=None) -> dict:
+    """Run the suite and write the report into ``out_dir``; returns the report dict.
+
+    ``scheduler`` (as :func:`softgl.frames.render_frames` takes it) spreads the scenes x
+    configurations over Dask workers, one timing run per worker thread at a time; the
+    report says how many ran side by side. The backend comparison runs in this process.
+    """
     from pathlib import Path
 
     from . import report
@@ -247,24 +292,26 @@ def run_filters(out_dir, quick: bool = False, size: int | None = None, scenes=No
     for knob, why in ABSENT_KNOBS.items():
         log(f"  knob {knob}: {why}")
     started = time.perf_counter()
-    results, truths, skipped = [], {}, []
+    results, truths, skipped, meta = [], {}, [], {}
     warm = _warm_up(log)
     for scene in filter_scenes(quick=quick, only=scenes):
         try:
-            truth = SceneTruth(scene, size, size, spp, cache_dir, log)
+            truths[scene.name] = (scene, SceneTruth(scene, size, size, spp, cache_dir, log))
         except FileNotFoundError as exc:       # data.MissingDataError (Blue Marble not installed)
             skipped.append((scene.name, str(exc)))
             log(f"  skipped {scene.name}: {exc}")
-            continue
-        truths[scene.name] = (scene, truth)
-        scene_results = []
-        for config in CONFIGS:
-            if config.only_kind and config.only_kind != scene.kind:
-                continue
-            r = run_config(scene, config, truth, size, size, repeats)
-            scene_results.append(r)
-            log(f"  {scene.name:13s} {config.name:24s} {r.timing.ms():>24s} ms  RMSE {r.rmse:.4f}  "
-                f"PSNR {r.psnr:5.1f}  flicker {r.flicker:.4f}")
+    jobs = [(scene, config) for scene, _ in truths.values() for config in CONFIGS
+            if not config.only_kind or config.only_kind == scene.kind]
+    by_scene = {name: [] for name in truths}
+    for name, r in _results(jobs, truths, size, repeats, spp, quick, cache_dir, scheduler, meta):
+        by_scene[name].append(r)
+        log(f"  {name:13s} {r.config:24s} {r.timing.ms():>24s} ms  RMSE {r.rmse:.4f}  "
+            f"PSNR {r.psnr:5.1f}  flicker {r.flicker:.4f}")
+    if meta["side_by_side"] > 1:
+        log(f"  {meta['side_by_side']} timing runs side by side on {meta['workers']}")
+    order = {c.name: k for k, c in enumerate(CONFIGS)}
+    for scene_results in by_scene.values():
+        scene_results.sort(key=lambda r: order[r.config])
         base = next(r for r in scene_results if r.config == BASELINE)
         for r in scene_results:
             r.time_ratio = ratio(r.timing.median, base.timing.median)
@@ -289,7 +336,7 @@ def run_filters(out_dir, quick: bool = False, size: int | None = None, scenes=No
             else:
                 r.notes = "backend comparison (x = 1, own baseline)"
         results += pair
-    meta = {"loadavg": tuple(round(x, 1) for x in os.getloadavg()), "size": size, "repeats": repeats, "spp": spp, "quick": quick, "shift": SHIFT,
+    meta = {**meta, "loadavg": tuple(round(x, 1) for x in os.getloadavg()), "size": size, "repeats": repeats, "spp": spp, "quick": quick, "shift": SHIFT,
             "numba_warmup_s": warm, "absent_knobs": ABSENT_KNOBS, "skipped": skipped,
             "noise_floor": {k: t.noise_floor for k, (_, t) in truths.items()},
             "seconds": time.perf_counter() - started}

@@ -217,7 +217,10 @@ def write_filters_report(out_dir, results, truths, meta, log=print) -> list[Path
           f"samples per pixel of bilinear level 0, float64. Time: median [min-max] of {meta['repeats']} runs after a "
           f"warm-up; numba warm-up (compile or cache load) {meta['numba_warmup_s']:.2f} s, reported apart; "
           f"load average {meta['loadavg']} (2 cores, shared). "
-          "x LML = time / LINEAR_MIPMAP_LINEAR's in the same scene and run. Errors over pixels whose footprint "
+          + ("Timing runs one at a time in one process. " if meta.get("side_by_side", 1) == 1 else
+             f"Timing runs spread over Dask, {meta['side_by_side']} side by side ({meta['workers']}), "
+             "each on its share of the cores. ")
+          + "x LML = time / LINEAR_MIPMAP_LINEAR's in the same scene and run. Errors over pixels whose footprint "
           "is in one region, linear values. flicker = RMS[(A1 - A0) - (G1 - G0)] between frames shifted by "
           f"{meta['shift']} px (aliasing); Msamples/s = lookups incl. helper fragments / seconds in sg.texture.",
           "", "Ground-truth noise floor (RMSE of one estimate): "

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import os
 
 import numpy as np
 import pytest
@@ -87,3 +88,17 @@ def test_ground_truth_box_filters_a_step_and_caches(tmp_path):
     assert not info["cached"]
     again, _, info2 = ground_truth.ground_truth("step", {"v": 1}, mapping, look, 4, 1, spp=16, cache_dir=tmp_path)
     assert info2["cached"] and np.array_equal(img, again)
+
+
+def test_filters_spread_over_dask_say_how_many_ran_side_by_side(tmp_path):
+    pytest.importorskip("distributed")
+    out = tmp_path / "report"
+    report = filters.run_filters(out, quick=True, size=16, repeats=1, spp=2, numpy_size=16,
+                                 scenes=("checker_plane",), cache_dir=tmp_path / "cache", log=lambda *a: None,
+                                 scheduler="threads")
+    assert report["meta"]["side_by_side"] == len(os.sched_getaffinity(0))
+    assert "side by side" in (out / "filters.md").read_text()
+    expected = [c.name for c in filters.CONFIGS if c.only_kind in (None, "2d")]
+    suite = report["results"][:len(expected)]
+    assert [r.config for r in suite] == expected                  # in the table's order, whatever finished first
+    assert all(r.time_ratio > 0 for r in suite)
