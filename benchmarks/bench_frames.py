@@ -5,10 +5,11 @@
 Every run renders the same frames (``time_of_day`` from 0 to 23.5) and writes them as PNG
 files, as ``softgl render --frames`` does. "1 process" is a plain loop in this process
 with numba on every core; "processes" is ``--scheduler processes`` (one single-threaded
-worker process per core, started by the run and counted in its time); "threads" is
-``--scheduler threads``. Kernels and the Earth's textures are cached on disk before the
-first timed run (a warm-up frame), so each run pays what a user's second command pays.
-The closing note turns the figures into what N machines would do.
+worker process per core); "threads" is ``--scheduler threads``. Each Dask kind runs twice
+on one cluster: cold (the cluster's start and each worker's first kernel loads counted)
+and warm (what the next hundred frames cost). Kernels and the Earth's textures are in
+softgl's disk caches before the first timed run (a warm-up frame). The closing note turns
+the figures into what N machines would do.
 """
 from __future__ import annotations
 
@@ -22,7 +23,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from softgl import progress  # noqa: E402
-from softgl.frames import render_frames  # noqa: E402
+from softgl.frames import client_for, render_frames  # noqa: E402
 from softgl.io import write_image  # noqa: E402
 from softgl.scene.render import build_scene  # noqa: E402
 
@@ -33,12 +34,15 @@ def _sequential(frames: int, options: dict, folder: str) -> None:
         write_image(os.path.join(folder, f"frame_{i:04d}.png"), render(scene))
 
 
-def _cluster_start(scheduler: str) -> float:
-    """Seconds to start and stop an idle local cluster of this kind (part of each run's time)."""
-    from softgl.frames import client_for
-
-    started = time.perf_counter()
-    with client_for(scheduler):
+def _timed_run(frames: int, options: dict, scheduler) -> float:
+    """Seconds to render and write the frames: in this process (``scheduler`` None) or through Dask."""
+    with tempfile.TemporaryDirectory() as folder:
+        started = time.perf_counter()
+        if scheduler is None:
+            _sequential(frames, options, folder)
+        else:
+            render_frames("earth", frames, sweep={"time_of_day": "0:23.5"}, options=options,
+                          output=os.path.join(folder, "frame_%04d.png"), scheduler=scheduler)
         return time.perf_counter() - started
 
 
@@ -49,37 +53,36 @@ def main() -> None:
     args = parser.parse_args()
     options = {"width": args.size, "height": args.size}
     progress.set_quiet(True)
-    with tempfile.TemporaryDirectory() as warm:
-        _sequential(1, options, warm)
+    _timed_run(1, options, None)         # kernels and textures into softgl's disk caches
     cores = len(os.sched_getaffinity(0))
-    rows = []
-    for label, scheduler in (("1 process", None), ("processes", "processes"), ("threads", "threads")):
-        with tempfile.TemporaryDirectory() as folder:
-            started = time.perf_counter()
-            if scheduler is None:
-                _sequential(args.frames, options, folder)
-            else:
-                render_frames("earth", args.frames, sweep={"time_of_day": "0:23.5"}, options=options,
-                              output=os.path.join(folder, "frame_%04d.png"), scheduler=scheduler)
-            seconds = time.perf_counter() - started
-        startup = 0.0 if scheduler is None else _cluster_start(scheduler)
-        rows.append((label, seconds, args.frames / seconds, startup))
-        print(f"{label:>10}: {args.frames} frames {args.size}x{args.size} in {seconds:6.1f} s = "
-              f"{args.frames / seconds:5.2f} frames/s (cluster start-up {startup:.1f} s)", flush=True)
-    base = rows[0][2]
-    print(f"\n| run | frames/s | speed-up |\n|---|---|---|")
-    for label, _, fps, _ in rows:
-        print(f"| {label} | {fps:.2f} | {fps / base:.2f}x |")
-    best = max(rows[1:], key=lambda r: r[2])
-    per_frame = 1.0 / best[2]
-    print(f"\nOn this machine ({cores} cores) the best Dask run ({best[0]}) gives {best[2] / base:.2f}x one process. "
-          f"Frames are independent, so N such machines give up to N x {best[2]:.2f} frames/s: "
-          f"{args.frames} frames take about {best[3]:.0f} s of start-up plus {args.frames * per_frame:.0f} s / N, "
-          "as long as frames outnumber workers. Its limits: each new worker pays its first frame's kernel "
-          "load (seconds, or a minute of numba compiling on a machine without softgl's caches: run "
-          "`softgl warmup` there), each machine decodes or maps the Earth's textures once, and every frame's "
-          f"colour ({args.size * args.size * 16 / 1e6:.0f} MB of float32) comes back to the client, which "
-          "writes the files.")
+    print(f"{args.frames} Earth frames {args.size}x{args.size}, {cores} cores, load average before "
+          f"{os.getloadavg()[0]:.1f}")
+    rows = [("1 process", None, _timed_run(args.frames, options, None))]
+    print(f"{rows[0][0]:>10}: {rows[0][2]:6.1f} s = {args.frames / rows[0][2]:5.2f} frames/s", flush=True)
+    for scheduler in ("processes", "threads"):
+        started = time.perf_counter()
+        with client_for(scheduler) as client:
+            startup = time.perf_counter() - started
+            cold = _timed_run(args.frames, options, client)
+            warm = _timed_run(args.frames, options, client)
+        rows.append((scheduler, startup + cold, warm))
+        print(f"{scheduler:>10}: {startup + cold:6.1f} s = {args.frames / (startup + cold):5.2f} frames/s "
+              f"from a cold start (cluster {startup:.1f} s, each worker's first frame loads the kernels); "
+              f"warm workers {warm:6.1f} s = {args.frames / warm:5.2f} frames/s", flush=True)
+    base = args.frames / rows[0][2]
+    print("\n| run | frames/s, cold | frames/s, warm | speed-up, warm |\n|---|---|---|---|")
+    print(f"| 1 process | | {base:.2f} | 1.00x |")
+    for label, cold, warm in rows[1:]:
+        print(f"| {label} | {args.frames / cold:.2f} | {args.frames / warm:.2f} | {args.frames / warm / base:.2f}x |")
+    label, cold, warm = max(rows[1:], key=lambda r: -r[2])
+    fps = args.frames / warm
+    print(f"\nOn this machine ({cores} cores) warm {label} workers give {fps / base:.2f}x one process. Frames are "
+          f"independent, so N such machines give up to N x {fps:.2f} frames/s once their workers are warm: "
+          f"{args.frames} frames take about {cold - warm:.0f} s of start-up plus {warm:.0f} s / N, while frames "
+          "outnumber workers. The limits: each new worker pays its first frame's kernel load (seconds; a minute "
+          "of numba compiling on a machine without softgl's caches: run `softgl warmup` there first), each "
+          "machine decodes or maps the Earth's textures once, and every frame's colour "
+          f"({args.size * args.size * 16 / 1e6:.0f} MB of float32) comes back to the client, which writes the files.")
 
 
 if __name__ == "__main__":
