@@ -28,6 +28,7 @@ sequential run.
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import os
 import sys
 import tempfile
@@ -205,9 +206,12 @@ def client_for(scheduler):
                         f"got {type(scheduler).__name__}")
     if scheduler in SCHEDULERS:
         cores = _usable_cores()
-        layout = (dict(n_workers=cores, threads_per_worker=1, processes=True, host="127.0.0.1")
-                  if scheduler == "processes" else dict(n_workers=1, threads_per_worker=cores, processes=False))
-        with LocalCluster(dashboard_address=None, **layout) as cluster, Client(cluster) as client:
+        layout = (dict(n_workers=cores, threads_per_worker=1, processes=True) if scheduler == "processes"
+                  else dict(n_workers=1, threads_per_worker=cores, processes=False))
+        # TCP on 127.0.0.1, threads too, and the scheduler's HTTP server (no dashboard) on a free port there
+        with LocalCluster(host="127.0.0.1", protocol="tcp://", dashboard_address=None,
+                          scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}, **layout) as cluster, \
+                Client(cluster) as client:
             yield client
     elif "://" in scheduler:
         with Client(scheduler, timeout="10s") as client:
@@ -256,8 +260,9 @@ def render_frames(scene: str, frames: int | None = None, *, sweep: dict | None =
             with progress.task(f"{len(todo)} frames", total=len(todo)) as task:
                 for future in as_completed(futures):
                     i = futures[future]
-                    if future.status == "error":
-                        failed[i] = future.exception()
+                    if future.status != "finished":         # raised, or cancelled (the scheduler went away)
+                        failed[i] = future.exception() if future.status == "error" else \
+                            RuntimeError(f"the task was {future.status}")
                         task.step(f"frame {i} failed")
                     else:
                         color = future.result()
@@ -272,20 +277,20 @@ def render_frames(scene: str, frames: int | None = None, *, sweep: dict | None =
 
 
 def check_preview_path(path) -> None:
-    """Fail before rendering if ``path`` cannot take a preview (.gif or .mp4 in an existing folder)."""
+    """Fail before rendering if ``path`` cannot take a preview (.gif, or .mp4 with imageio-ffmpeg, in an existing folder)."""
     path = os.fspath(path)
-    if Path(path).suffix.lower() not in PREVIEW_FORMATS:
+    ext = Path(path).suffix.lower()
+    if ext not in PREVIEW_FORMATS:
         raise ValueError(f"--preview: {path}: expected one of {', '.join(PREVIEW_FORMATS)}")
+    if ext == ".mp4" and importlib.util.find_spec("imageio_ffmpeg") is None:
+        raise ValueError(f"--preview: {path}: MP4 needs imageio's ffmpeg plugin: pip install imageio-ffmpeg")
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
         raise FileNotFoundError(f"--preview: {path}: folder {folder} does not exist")
 
 
 def write_preview(paths: list, preview, fps: float = 24.0) -> None:
-    """An animated GIF or MP4 of the frame files ``paths``, written atomically through imageio.
-
-    MP4 needs imageio's ffmpeg plugin (``pip install imageio-ffmpeg``).
-    """
+    """An animated GIF (Pillow) or MP4 (imageio-ffmpeg, H.264) of the frame files ``paths``, through imageio, atomically."""
     import imageio.v3 as iio
 
     check_preview_path(preview)
@@ -299,11 +304,7 @@ def write_preview(paths: list, preview, fps: float = 24.0) -> None:
         if ext == ".gif":
             iio.imwrite(tmp, stack, duration=1000.0 / fps, loop=0)
         else:
-            try:
-                iio.imwrite(tmp, stack, fps=fps, codec="libx264", macro_block_size=1)
-            except ImportError as exc:
-                raise ValueError(f"--preview: {preview}: MP4 needs imageio-ffmpeg "
-                                 f"(pip install imageio-ffmpeg): {exc}") from None
+            iio.imwrite(tmp, stack, fps=fps, codec="libx264", macro_block_size=1)
         os.replace(tmp, preview)
     finally:
         if os.path.exists(tmp):
@@ -334,9 +335,9 @@ def render_command(args) -> int:
     count = len(frame_options(args.scene, args.frames, sweep, constant)[1])
     scene, _ = build_scene(args.scene, constant)      # the options every frame shares, checked here
     output_paths(output, count)
+    swept = ", ".join(sorted((set(table) - {"count"}) | set(sweep))) or "nothing"
     progress.say(f"softgl render: {count} frames of {type(scene).__name__} {scene.width}x{scene.height}, "
-                 f"effects {','.join(scene.effects)}, swept {', '.join(sorted((set(table) - {'count'}) | set(sweep))) or 'nothing'} "
-                 f"({args.backend} backend)")
+                 f"effects {','.join(scene.effects)}, swept {swept} ({args.backend} backend)")
     for note in getattr(scene, "notes", ()):
         progress.say(f"softgl render: note: {note}")
     started = time.perf_counter()

@@ -123,3 +123,14 @@ def test_render_frames_returns_arrays_in_frame_order():
                            options={"width": 16, "height": 16, "environment_size": 16})
     assert [c.shape for c in colors] == [(16, 16, 4)] * 2
     assert np.array_equal(colors[0], failure.value.done[0])
+
+
+def test_mp4_preview_needs_imageio_ffmpeg(tmp_path, capsys, monkeypatch):
+    import importlib.util
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "imageio_ffmpeg" else real(name, *a))
+    code, err = _run(capsys, "render", "envmap", "--frames", "2", "-o", str(tmp_path / "f_%d.png"),
+                     "--preview", str(tmp_path / "p.mp4"))
+    assert code == 2 and "pip install imageio-ffmpeg" in err[-1]
+    assert os.listdir(tmp_path) == []

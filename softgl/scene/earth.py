@@ -7,6 +7,7 @@ no texture; it adds the rim inside the disc and a halo shell beyond the limb.
 """
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -102,15 +103,24 @@ def available_effects(effects, night_lights: str | None, notes: list) -> tuple[s
     return tuple(effects)
 
 
+#: Textures this process loaded, by name, sRGB flag and their source files' (path, size, mtime).
+_LOADED: dict[tuple, sg.Texture2D] = {}
+
+
 def _mipmapped(name: str, image, sources=(), srgb=False):
-    """A trilinear sampler of the mipmapped texture of ``image()``, which reads ``sources``.
+    """A trilinear sampler (its own lookup counter) of the mipmapped texture of ``image()``, which reads ``sources``.
 
     The texture (decoded levels) is cached on disk, keyed by the source files and the
-    code that builds it, so a warm run neither decodes nor filters the large maps again.
+    code that builds it, so a warm run neither decodes nor filters the large maps again;
+    a process keeps the textures it loaded, so the frames of a sequence on one Dask
+    worker load each once.
     """
-    storage = cached_arrays(f"earth-{name}", lambda: sg.Texture2D(image(), mipmaps=True, srgb=srgb).storage(),
-                            sources, code=(procedural, textures, mipmaps, formats), srgb=srgb)
-    return sg.sampler2D(sg.Texture2D.from_storage(storage), TRILINEAR)
+    key = (name, srgb, tuple((os.fspath(p), os.stat(p).st_size, os.stat(p).st_mtime_ns) for p in sources))
+    if key not in _LOADED:
+        storage = cached_arrays(f"earth-{name}", lambda: sg.Texture2D(image(), mipmaps=True, srgb=srgb).storage(),
+                                sources, code=(procedural, textures, mipmaps, formats), srgb=srgb)
+        _LOADED[key] = sg.Texture2D.from_storage(storage)
+    return sg.sampler2D(_LOADED[key], TRILINEAR)
 
 
 def _resample_nearest(image: np.ndarray, height: int, width: int) -> np.ndarray:
