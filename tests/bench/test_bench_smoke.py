@@ -102,3 +102,10 @@ def test_filters_spread_over_dask_say_how_many_ran_side_by_side(tmp_path):
     suite = report["results"][:len(expected)]
     assert [r.config for r in suite] == expected                  # in the table's order, whatever finished first
     assert all(r.time_ratio > 0 for r in suite)
+
+
+def test_only_the_filters_suite_takes_a_scheduler(capsys):
+    from softgl.cli import main
+
+    assert main(["bench", "scenes", "--scheduler", "threads"]) == 2
+    assert "only the filters suite runs on Dask" in capsys.readouterr().err
