@@ -78,7 +78,8 @@ def main() -> None:
     fps = args.frames / warm
     print(f"\nOn this machine ({cores} cores) warm {label} workers give {fps / base:.2f}x one process. Frames are "
           f"independent, so N such machines give up to N x {fps:.2f} frames/s once their workers are warm: "
-          f"{args.frames} frames take about {cold - warm:.0f} s of start-up plus {warm:.0f} s / N, while frames "
+          f"{args.frames} frames take about {max(cold - warm, 0.0):.0f} s of start-up (the cluster, each worker's "
+          f"first kernel loads) plus {warm:.0f} s / N, while frames "
           "outnumber workers. The limits: each new worker pays its first frame's kernel load (seconds; a minute "
           "of numba compiling on a machine without softgl's caches: run `softgl warmup` there first), each "
           "machine decodes or maps the Earth's textures once, and every frame's colour "
