@@ -1,5 +1,6 @@
 """Sequences on Dask (softgl.frames): sweeps, frame patterns, skipping, failures, identical output."""
 import os
+import sys
 
 import numpy as np
 import pytest
@@ -134,3 +135,16 @@ def test_mp4_preview_needs_imageio_ffmpeg(tmp_path, capsys, monkeypatch):
                      "--preview", str(tmp_path / "p.mp4"))
     assert code == 2 and "pip install imageio-ffmpeg" in err[-1]
     assert os.listdir(tmp_path) == []
+
+
+def test_progress_is_shown_per_frame_on_a_terminal(monkeypatch, capsys):
+    from softgl import progress
+
+    monkeypatch.setattr(progress, "DELAY_S", 0.0)
+    monkeypatch.setattr(progress, "_on_terminal", lambda: True)
+    monkeypatch.setitem(sys.modules, "tqdm", None)           # the plain one-line-per-step display
+    render_frames("envmap", sweep={"ior": [1.2, 1.3, 1.4]}, scheduler="threads",
+                  options={"width": 16, "height": 16, "environment_size": 16})
+    steps = [line for line in capsys.readouterr().err.splitlines() if line.startswith("softgl: 3 frames:")]
+    assert [line.split()[3] for line in steps] == ["1/3", "2/3", "3/3"]
+    assert all(" frame " in line for line in steps)
