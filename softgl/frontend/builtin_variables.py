@@ -32,7 +32,8 @@ for _suffix in ("", "Inverse", "Transpose", "InverseTranspose"):
     _MATRIX_UNIFORMS["gl_TextureMatrix" + _suffix] = (MAT4.array_of(8), "uniform")
 
 UNIFORMS = dict(_MATRIX_UNIFORMS, gl_NormalMatrix=(MAT3, "uniform"),
-                gl_NormalScale=(FLOAT, "uniform"), gl_DepthRange=(DEPTH_RANGE, "uniform"))
+                gl_NormalScale=(FLOAT, "uniform"), gl_DepthRange=(DEPTH_RANGE, "uniform"),
+                gl_ClipPlane=(VEC4.array_of(8), "uniform"))
 
 VERTEX = {
     "gl_Position": (VEC4, "out"), "gl_PointSize": (FLOAT, "out"),
@@ -57,7 +58,8 @@ FRAGMENT = {
 
 #: fragment input -> the vertex output it reads (front-facing colours; GLSL 1.20 §7.6).
 COMPAT_VARYINGS = {"gl_Color": "gl_FrontColor", "gl_SecondaryColor": "gl_FrontSecondaryColor",
-                   "gl_TexCoord": "gl_TexCoord", "gl_FogFragCoord": "gl_FogFragCoord"}
+                   "gl_TexCoord": "gl_TexCoord", "gl_FogFragCoord": "gl_FogFragCoord",
+                   "gl_ClipDistance": "gl_ClipDistance"}
 
 #: Built-ins of the fragment stage that come from the rasterizer, not from varyings.
 RASTER_INPUTS = ("gl_FragCoord", "gl_FrontFacing", "gl_PointCoord")

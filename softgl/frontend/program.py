@@ -305,7 +305,28 @@ class GLSLProgram:
         for src in wanted - set(out):
             t = next(t for s, t, _ in self.varyings.values() if s == src)
             out[src] = np.zeros((n,) + t.value_shape, np.float32)
+        out["gl_ClipDistance"] = self._clip_distances(G, n, u)
         return out
+
+    def _clip_distances(self, G, n, u) -> np.ndarray:
+        """The user clip distances (n, P) float64 (GL 4.6 §13.7.1): gl_ClipDistance as
+        written; in the compatibility profile, else gl_ClipPlane[i] . gl_ClipVertex, with
+        gl_Position standing in for an unwritten gl_ClipVertex (as Mesa does)."""
+        st = self.vertex
+        if "gl_ClipDistance" in st.builtins_used:
+            size = st.types["gl_ClipDistance"].dims[0]
+            return np.broadcast_to(G.gl_ClipDistance, (n, size, 1)).reshape(n, size).astype(np.float64)
+        given = vars(u) if isinstance(u, SimpleNamespace) else dict(u or {})
+        if not any(k.startswith("gl_ClipPlane") for k in given):
+            return np.zeros((n, 0))
+        planes = np.zeros((8, 4))
+        if "gl_ClipPlane" in given:
+            planes[:] = np.asarray(given["gl_ClipPlane"], np.float64).reshape(8, 4)
+        for i in range(8):
+            if f"gl_ClipPlane[{i}]" in given:
+                planes[i] = np.asarray(given[f"gl_ClipPlane[{i}]"], np.float64).reshape(4)
+        vertex = G.gl_ClipVertex if "gl_ClipVertex" in st.builtins_used else G.gl_Position
+        return np.broadcast_to(np.asarray(vertex, np.float64), (n, 4)) @ planes.T
 
     @staticmethod
     def _varying(value, n, t):

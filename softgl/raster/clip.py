@@ -66,13 +66,13 @@ class Clipped:
 
 
 def _exact_intersection(a: np.ndarray, b: np.ndarray, plane: np.ndarray) -> np.ndarray:
-    """The point of edge a (inside) -> b (outside) on ``plane``, all D columns, computed
-    exactly in rationals and rounded once to float64."""
+    """The point of edge a (inside) -> b (outside) on ``plane`` (a row over all D
+    columns), computed exactly in rationals and rounded once to float64."""
     fa = [Fraction(float(v)) for v in a]
     fb = [Fraction(float(v)) for v in b]
     fp = [Fraction(float(v)) for v in plane]
-    da = sum(p * v for p, v in zip(fp, fa[:4]))
-    db = sum(p * v for p, v in zip(fp, fb[:4]))
+    da = sum(p * v for p, v in zip(fp, fa))
+    db = sum(p * v for p, v in zip(fp, fb))
     if da == db:                           # degenerate: float and exact signs disagree
         return a.copy()
     t = min(max(da / (da - db), Fraction(0)), Fraction(1))
@@ -82,11 +82,12 @@ def _exact_intersection(a: np.ndarray, b: np.ndarray, plane: np.ndarray) -> np.n
 def _clip_polygons(poly: np.ndarray, count: np.ndarray, plane: np.ndarray):
     """Clip convex polygons (t, K, D) with ``count`` (t,) vertices against one plane.
 
-    Columns 0..3 of D are clip coordinates, the rest varyings. Returns (t, K+1, D) and
-    the new counts.
+    Columns 0..3 of D are clip coordinates, then the varyings, then the user clip
+    distances; ``plane`` is a row over all D columns (inside where ``plane . v >= 0``).
+    Returns (t, K+1, D) and the new counts.
     """
     t, k, _ = poly.shape
-    d = poly[:, :, :4] @ plane
+    d = poly @ plane
     i = np.arange(k)
     valid = i < count[:, None]
     nxt = (i + 1) % np.maximum(count, 1)[:, None]
@@ -152,23 +153,38 @@ def _classify_numba(position, tris):
     return keep, whole
 
 
-def clip_triangles(position: np.ndarray, smooth: np.ndarray, tris: np.ndarray) -> Clipped:
-    """Drop, pass through or clip each triangle (m, 3) of vertices ``position`` (n, 4)."""
+def clip_triangles(position: np.ndarray, smooth: np.ndarray, tris: np.ndarray,
+                   distances: np.ndarray | None = None) -> Clipped:
+    """Drop, pass through or clip each triangle (m, 3) of vertices ``position`` (n, 4).
+
+    ``distances`` (n, P) float64: the enabled user clip distances (gl_ClipDistance[i],
+    §13.7.1), interpolated linearly like the varyings; a point is kept where every one is
+    >= 0, so a triangle with all three vertices below 0 on one distance is dropped.
+    """
     if current_backend() == "numba":
         keep, whole = _classify_numba(np.ascontiguousarray(position, np.float64),
                                       np.ascontiguousarray(tris, np.int64))
     else:
         keep, whole = _classify_reference(position, tris)
-    inside_all = whole
-    cross = np.flatnonzero(keep & ~inside_all)
+    user = np.zeros((len(position), 0)) if distances is None else np.asarray(distances, np.float64)
+    if user.shape[1]:
+        with np.errstate(invalid="ignore"):
+            below = (user < 0)[tris]                          # (m, 3, P)
+        keep = keep & ~below.all(axis=1).any(axis=1)
+        whole = whole & keep & ~below.any(axis=(1, 2))
+    cross = np.flatnonzero(keep & ~whole)
     prim_whole = np.flatnonzero(whole)
     if len(cross) == 0:
         return Clipped(position, smooth, tris[prim_whole], prim_whole)
 
     v = tris[cross]
-    poly = np.concatenate([position[v], smooth[v].astype(np.float64)], axis=2)
+    c = smooth.shape[1]
+    poly = np.concatenate([position[v], smooth[v].astype(np.float64), user[v]], axis=2)
     count = np.full(len(cross), 3)
-    for plane in _CLIP_PLANES:
+    planes = np.zeros((len(_CLIP_PLANES) + user.shape[1], poly.shape[2]))
+    planes[:len(_CLIP_PLANES), :4] = _CLIP_PLANES
+    planes[np.arange(len(_CLIP_PLANES), len(planes)), 4 + c + np.arange(user.shape[1])] = 1.0
+    for plane in planes:
         poly, count = _clip_polygons(poly, count, plane)
     # Fan triangulation (0, j, j + 1), j = 1 .. count - 2, of each clipped polygon.
     k = poly.shape[1]
@@ -183,5 +199,5 @@ def clip_triangles(position: np.ndarray, smooth: np.ndarray, tris: np.ndarray) -
     all_prim = np.concatenate([prim_whole, fan_prim])
     order = np.argsort(all_prim, kind="stable")
     return Clipped(np.concatenate([position, flat_poly[:, :4]]),
-                   np.concatenate([smooth, flat_poly[:, 4:].astype(np.float32)]),
+                   np.concatenate([smooth, flat_poly[:, 4:4 + c].astype(np.float32)]),
                    all_tris[order], all_prim[order])

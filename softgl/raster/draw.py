@@ -96,9 +96,18 @@ def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, inter
     return tuple(np.concatenate(p) for p in zip(*parts))
 
 
+def _enabled_distances(written: np.ndarray, enabled) -> np.ndarray:
+    """The enabled clip distances (n, P'); an enabled plane the shader does not write is
+    undefined in GL, so softgl keeps every point there."""
+    enabled = sorted({int(i) for i in enabled})
+    if any(not 0 <= i < 8 for i in enabled):
+        raise ValueError(f"clip_distances: expected plane indices 0..7, got {enabled}")
+    return written[:, [i for i in enabled if i < written.shape[1]]]
+
+
 def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, uniforms=None,
          depth_test: bool = True, cull_face=None, *, depth_func="less", depth_write: bool = True,
-         blend=None) -> None:
+         blend=None, clip_distances=()) -> None:
     """Draw triangles into ``fb`` (see API.md).
 
     Args:
@@ -113,6 +122,8 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
             "gequal", "always", or the GL enum.
         depth_write: glDepthMask.
         blend: None, "alpha" (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) or "additive" (ONE, ONE).
+        clip_distances: the enabled user clip planes i (GL_CLIP_DISTANCEi, §13.7.1): a point
+            is drawn where every enabled ``gl_ClipDistance[i]`` the vertex shader writes is >= 0.
     """
     if not isinstance(fb, Framebuffer):
         raise TypeError(f"fb: expected a Framebuffer, got {type(fb).__name__}")
@@ -127,7 +138,8 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
 
     vout = run_vertex_stage(program, attributes, u)
     orig_tris = assemble(indices, vout.n)
-    clipped = clip_triangles(vout.position, vout.smooth, orig_tris)
+    clipped = clip_triangles(vout.position, vout.smooth, orig_tris,
+                             _enabled_distances(vout.clip_distance, clip_distances))
     tri = setup_triangles(clipped.position, clipped.tris, clipped.prim, fb.width, fb.height,
                           cull_face)
     if len(tri) == 0:

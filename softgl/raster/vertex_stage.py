@@ -27,6 +27,7 @@ class VertexOutput:
     position: (n, 4) float64 clip coordinates.
     smooth: (n, C) float32, the interpolated varyings side by side (layout ``smooth_layout``).
     flat: (n, F) float32, the flat varyings (layout ``flat_layout``).
+    clip_distance: (n, P) float64, ``gl_ClipDistance`` as written (P = 0 when not written).
     """
     n: int
     position: np.ndarray
@@ -34,6 +35,7 @@ class VertexOutput:
     smooth_layout: list
     flat: np.ndarray
     flat_layout: list
+    clip_distance: np.ndarray
 
 
 def _attributes(attributes) -> tuple[SimpleNamespace, int]:
@@ -76,7 +78,10 @@ def run_vertex_stage(program, attributes, uniforms) -> VertexOutput:
     if position.shape != (n, 4) or position.dtype.kind not in "fiu":
         raise ValueError(f"vertex shader gl_Position: expected a numeric ({n}, 4) array, "
                          f"got dtype {position.dtype} shape {position.shape}")
-    varyings = [k for k in outputs if k != "gl_Position"]
+    clip = np.asarray(outputs.get("gl_ClipDistance", np.zeros((n, 0))), np.float64)
+    if clip.ndim != 2 or len(clip) != n:
+        raise ValueError(f"vertex shader gl_ClipDistance: expected an ({n}, P) array, got shape {clip.shape}")
+    varyings = [k for k in outputs if k not in ("gl_Position", "gl_ClipDistance")]
     for name in varyings:
         if name.startswith("gl_") or name == "discard" or not name.isidentifier():
             raise ValueError(f"vertex shader output {name!r}: not a valid varying name")
@@ -85,4 +90,4 @@ def run_vertex_stage(program, attributes, uniforms) -> VertexOutput:
         raise ValueError(f"Program flat: varyings {missing} are not vertex shader outputs")
     smooth, smooth_layout = _pack(outputs, [k for k in varyings if k not in program.flat], n)
     flat, flat_layout = _pack(outputs, list(program.flat), n)
-    return VertexOutput(n, position.astype(np.float64), smooth, smooth_layout, flat, flat_layout)
+    return VertexOutput(n, position.astype(np.float64), smooth, smooth_layout, flat, flat_layout, clip)

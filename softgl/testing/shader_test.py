@@ -134,6 +134,7 @@ class Runner:
         self.tolerance = np.full(4, TOLERANCE)
         self.uniforms: dict = {}
         self.current_color = (1.0, 1.0, 1.0, 1.0)
+        self.clip_planes: set = set()          # enabled GL_CLIP_DISTANCEi
         self.textures: dict = {}
         self.params: dict = {}
         self.depth: dict = {}                # unit -> compare state of a depth texture
@@ -188,7 +189,7 @@ class Runner:
         if not attrs:
             attrs["_count"] = np.zeros((len(next(iter(attributes.values()))), 1), np.float32)
         raster.draw(self.fb, prog, attributes=attrs, indices=tris, uniforms=self.uniform_values(),
-                    depth_test=False)
+                    depth_test=False, clip_distances=self.clip_planes)
         # an RGBA8 window: GL converts each written colour to 8-bit unorm (GL 4.6 §17.3.7)
         np.clip(self.fb.color, 0.0, 1.0, out=self.fb.color)
         self.fb.color[:] = np.round(self.fb.color * 255.0) / 255.0
@@ -204,6 +205,11 @@ class Runner:
 
     def draw_arrays(self, mode, first, count):
         """[vertex data]: a header of name/type/components columns, then one vertex a row."""
+        if mode not in ("GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS"):
+            raise Skip(f"primitive {mode}")
+        if not self.t.vertex_data:                 # attribute-less: gl_VertexID alone
+            self.draw_primitives(mode, {"_count": np.zeros((count, 1), np.float32)})
+            return
         header = [(h.split("/") + ["float", "1"])[:3] for h in self.t.vertex_data[0].split()]
         columns = {name: [] for name, _, _ in header}
         for row in self.t.vertex_data[1:]:
@@ -221,20 +227,21 @@ class Runner:
                 attributes[name] = bits.view(np.int32) if kind == "int" else bits
             else:
                 attributes[name] = np.array([[float(v) for v in r] for r in rows], np.float32)
-        data = next(iter(attributes.values()))
         if "piglit_vertex" in attributes:
             attributes["gl_Vertex"] = attributes["piglit_vertex"]
-        k = len(data)
+        self.draw_primitives(mode, attributes)
+
+    def draw_primitives(self, mode, attributes):
+        """Triangles of ``mode`` over the vertices of ``attributes`` (GL 4.6 §10.1)."""
+        k = len(next(iter(attributes.values())))
         if mode == "GL_TRIANGLES":
             tris = np.arange(k - k % 3).reshape(-1, 3)
         elif mode == "GL_TRIANGLE_STRIP":
             tris = np.array([[i, i + 1, i + 2] if i % 2 == 0 else [i + 1, i, i + 2] for i in range(k - 2)])
         elif mode == "GL_TRIANGLE_FAN":
             tris = np.array([[0, i, i + 1] for i in range(1, k - 1)])
-        elif mode == "GL_QUADS":
-            tris = np.array([t for q in range(0, k - 3, 4) for t in ([q, q + 1, q + 2], [q, q + 2, q + 3])])
         else:
-            raise Skip(f"primitive {mode}")
+            tris = np.array([t for q in range(0, k - 3, 4) for t in ([q, q + 1, q + 2], [q, q + 2, q + 3])])
         if len(tris) == 0:
             return
         self.draw(attributes, tris.reshape(-1, 3))
@@ -372,12 +379,16 @@ class Runner:
                 raise Skip(f"texparameter {words[2]}")
             value = float(words[3]) if key.endswith(("lod", "bias")) else words[3]
             self.params.setdefault(unit, {})[key] = value
+        elif m(r"clip plane ", cmd):
+            v = _floats(cmd[len("clip plane"):])          # eye-space plane; modelview is identity
+            self.uniforms[f"gl_ClipPlane[{int(v[0])}]"] = np.float32(v[1:5])
         elif m(r"color ", cmd):
             self.current_color = tuple(_floats(cmd)[:4])
         elif m(r"(link success|link error|hint )", cmd):
             pass                                # hints change no result softgl computes
-        elif m(r"enable GL_CLIP_PLANE|enable GL_CLIP_DISTANCE", cmd):
-            raise Skip("user clip planes")
+        elif m(r"(enable|disable) GL_CLIP_(PLANE|DISTANCE)(\d)", cmd):
+            on, plane = cmd.startswith("enable"), int(re.search(r"\d+$", cmd).group())
+            self.clip_planes = (self.clip_planes | {plane}) if on else (self.clip_planes - {plane})
         elif m(r"(enable|disable) GL_", cmd):
             raise Skip(f"'{cmd}'")
         else:
