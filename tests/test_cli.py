@@ -124,7 +124,7 @@ def test_info_reports_data_and_caches(capsys, monkeypatch, tmp_path):
     (tmp_path / "derived" / "x.npy").write_bytes(b"0" * 2_000_000)
     code, out, _ = _run(capsys, "info")
     assert code == 0
-    assert "Blue Marble (day):" in out and "city lights (night):" in out and "panoramas:" in out
+    assert "Blue Marble (day):" in out and "city lights (night):" in out and "panorama mars:" in out
     assert f"derived data: {tmp_path / 'derived'} (2.0 MB)" in out
 
 

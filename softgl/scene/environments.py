@@ -10,9 +10,14 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import data
 from ..caches import cached_arrays
 from ..envmap import cross, cube, resample
 from ..io import read_image
+from . import panoramas
+
+#: Environments by name: the procedural sky (also called "sky") and the real panoramas.
+NAMED = ("procedural", "sky", *panoramas.PANORAMAS)
 
 
 def procedural_sky(direction: np.ndarray) -> np.ndarray:
@@ -70,25 +75,50 @@ def procedural_cube(size: int = 256, samples: int = 4) -> np.ndarray:
     return (total / samples ** 2).astype(np.float32)
 
 
+def panorama_cube(name: str, size: int = 512) -> np.ndarray:
+    """The real panorama ``name`` (:data:`panoramas.PANORAMAS`), its sky filled, as GL cube faces ``(6, size, size, 3)``.
+
+    Raises :class:`softgl.data.MissingDataError` where the photograph is not installed.
+    """
+    path = data.panorama(name)
+    if path is None:
+        raise data.MissingDataError(f"panorama {name!r} not found: install Debian's stellarium-data "
+                                    "or set SOFTGL_PANORAMA")
+    spec = panoramas.PANORAMAS[name]
+
+    def build():
+        whole = panoramas.full_equirect(read_image(path, flip=False), spec.top, spec.sky)
+        return {"faces": resample.equirect_to_cube(whole[::-1], size)}
+
+    return cached_arrays(f"panorama-{name}-{size}", build, sources=(path,), code=(panoramas, resample))["faces"]
+
+
 def load_cube(source: str, size: int = 512) -> np.ndarray:
-    """Cube faces from ``source``: "procedural", one cross-layout or equirect image, or six comma-separated face files.
+    """Cube faces from ``source``: a name of :data:`NAMED`, one cross-layout or equirect image, or six
+    comma-separated face files.
 
     Face files and crosses are taken as GL uploads them (no flip); an equirect panorama
-    (2:1) is converted with prefiltering.
+    (2:1) is converted with prefiltering, its transparent sky (if it has alpha) filled
+    with the colour measured at its skyline (:func:`panoramas.full_equirect`).
     """
-    if source == "procedural":
+    if source in ("procedural", "sky"):
         return cached_arrays(f"procedural-sky-{size}", lambda: {"faces": procedural_cube(size)},
                              code=(cube,))["faces"]
+    if source in panoramas.PANORAMAS:
+        return panorama_cube(source, size)
     paths = [p.strip() for p in source.split(",")]
     if len(paths) == 6:
         faces = [read_image(p, flip=False) for p in paths]
         return resample.check_faces(np.stack([_float(f) for f in faces]), "environment faces")
     if len(paths) != 1:
         raise ValueError(f"environment: expected one image or six face files, got {len(paths)} paths")
-    image = _float(read_image(paths[0], flip=False))
+    image = read_image(paths[0], flip=False)
     h, w = image.shape[:2]
-    if w == 2 * h:
-        return resample.equirect_to_cube(image[::-1], size)  # equirect: stored like a 2D texture
+    if w == 2 * h:                                          # equirect: stored like a 2D texture
+        if image.shape[2] in (2, 4):
+            return resample.equirect_to_cube(panoramas.full_equirect(image)[::-1], size)
+        return resample.equirect_to_cube(_float(image)[::-1], size)
+    image = _float(image)
     return cross.cross_to_faces(image)
 
 
@@ -97,8 +127,8 @@ def _float(image: np.ndarray) -> np.ndarray:
 
 
 def missing_files(source: str) -> list[str]:
-    """The files named by an environment ``source`` that do not exist (none for "procedural")."""
-    if source == "procedural":
+    """The files named by an environment ``source`` that do not exist (none for a name of :data:`NAMED`)."""
+    if source in NAMED:
         return []
     return [p.strip() for p in source.split(",") if not Path(p.strip()).is_file()]
 

@@ -9,7 +9,8 @@ import numpy as np
 import softgl as sg
 from shaders_py import envmap as shader
 
-from . import environments, mesh, transforms
+from .. import data
+from . import environments, mesh, panoramas, transforms
 from .frame import Frame, Pass, render_frame
 
 TRILINEAR = sg.Sampler(min_filter=sg.LINEAR_MIPMAP_LINEAR, mag_filter=sg.LINEAR,
@@ -21,8 +22,11 @@ FULLSCREEN = np.float32([[-1, -1], [3, -1], [-1, 3]])
 class EnvmapScene:
     """Options of the envmap scene (angles in degrees).
 
-    ``object`` is "sphere", "torus" or an OBJ file; ``environment`` is "procedural", an
-    equirect panorama, a cross image, or six comma-separated face files (+X,-X,+Y,-Y,+Z,-Z).
+    ``object`` is "sphere", "torus" or an OBJ file; ``environment`` is "procedural" (or
+    "sky"), a real panorama ("mars", "moon", "grossmugl": :mod:`softgl.scene.panoramas`),
+    an equirect panorama file, a cross image, or six comma-separated face files
+    (+X,-X,+Y,-Y,+Z,-Z). A named panorama that is not installed falls back to the
+    procedural sky, with a line in ``notes``.
     """
 
     width: int = 1024
@@ -43,6 +47,13 @@ class EnvmapScene:
     camera_distance: float = 3.6
     fov: float = 50.0
     stats: dict = field(default_factory=dict, repr=False)
+    notes: list = field(default_factory=list, repr=False)
+
+    def __post_init__(self):
+        if self.environment in panoramas.PANORAMAS and data.panorama(self.environment) is None:
+            self.notes.append(f"environment {self.environment!r} is not installed (apt-get install "
+                              "stellarium-data, or set SOFTGL_PANORAMA): using the procedural sky")
+            self.environment = "procedural"
 
     def validate(self) -> None:
         unknown = sorted(set(self.effects) - set(shader.EFFECTS))

@@ -149,6 +149,8 @@ def render_command(args) -> None:
         options["effects"] = args.effects
     if args.object is not None:
         options["object"] = args.object
+    if args.environment is not None:
+        options["environment"] = args.environment
     if args.size is not None:
         options["width"], options["height"] = args.size
     scene, render = build_scene(args.scene, options)
