@@ -75,6 +75,15 @@ def procedural_cube(size: int = 256, samples: int = 4) -> np.ndarray:
     return (total / samples ** 2).astype(np.float32)
 
 
+def installed_or_procedural(source: str, notes: list) -> str:
+    """``source``, or "procedural" with a line in ``notes`` where ``source`` names a panorama not installed."""
+    if source in panoramas.PANORAMAS and data.panorama(source) is None:
+        notes.append(f"environment {source!r} is not installed (apt-get install stellarium-data, "
+                     "or set SOFTGL_PANORAMA): using the procedural sky")
+        return "procedural"
+    return source
+
+
 def panorama_cube(name: str, size: int = 512) -> np.ndarray:
     """The real panorama ``name`` (:data:`panoramas.PANORAMAS`), its sky filled, as GL cube faces ``(6, size, size, 3)``.
 
@@ -126,11 +135,11 @@ def _float(image: np.ndarray) -> np.ndarray:
     return image.astype(np.float32) / 255.0 if image.dtype == np.uint8 else image.astype(np.float32)
 
 
-def missing_files(source: str) -> list[str]:
-    """The files named by an environment ``source`` that do not exist (none for a name of :data:`NAMED`)."""
-    if source in NAMED:
-        return []
-    return [p.strip() for p in source.split(",") if not Path(p.strip()).is_file()]
+def check_source(source: str) -> None:
+    """FileNotFoundError naming the first file of ``source`` that does not exist (none for a name of :data:`NAMED`)."""
+    missing = [] if source in NAMED else [p.strip() for p in source.split(",") if not Path(p.strip()).is_file()]
+    if missing:
+        raise FileNotFoundError(f"{missing[0]}: no such image file (environment)")
 
 
 def starfield_cube(size: int = 512, stars: int = 9000, seed: int = 3) -> np.ndarray:

@@ -9,9 +9,8 @@ import numpy as np
 import softgl as sg
 from shaders_py import envmap as shader
 
-from .. import data
-from . import environments, mesh, panoramas, transforms
-from .frame import Frame, Pass, render_frame
+from . import environments, mesh, transforms
+from .frame import Frame, Pass, check_effects, render_frame
 
 TRILINEAR = sg.Sampler(min_filter=sg.LINEAR_MIPMAP_LINEAR, mag_filter=sg.LINEAR,
                        wrap_s=sg.CLAMP_TO_EDGE, wrap_t=sg.CLAMP_TO_EDGE, seamless=True)
@@ -50,19 +49,11 @@ class EnvmapScene:
     notes: list = field(default_factory=list, repr=False)
 
     def __post_init__(self):
-        if self.environment in panoramas.PANORAMAS and data.panorama(self.environment) is None:
-            self.notes.append(f"environment {self.environment!r} is not installed (apt-get install "
-                              "stellarium-data, or set SOFTGL_PANORAMA): using the procedural sky")
-            self.environment = "procedural"
+        self.environment = environments.installed_or_procedural(self.environment, self.notes)
 
     def validate(self) -> None:
-        unknown = sorted(set(self.effects) - set(shader.EFFECTS))
-        if unknown:
-            raise ValueError(f"effects: unknown effect {', '.join(unknown)}; "
-                             f"the envmap scene has {', '.join(shader.EFFECTS)}")
-        missing = environments.missing_files(self.environment)
-        if missing:
-            raise FileNotFoundError(f"{missing[0]}: no such image file (environment)")
+        check_effects("envmap", self.effects, shader.EFFECTS)
+        environments.check_source(self.environment)
         if self.object not in ("sphere", "torus") and not Path(self.object).is_file():
             raise FileNotFoundError(f"{self.object}: no such OBJ file (object)")
         if len(self.ior_rgb) != 3:

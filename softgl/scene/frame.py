@@ -52,6 +52,13 @@ class Frame:
         return {k: v for k, v in merged.items() if isinstance(v, (sg.sampler2D, sg.samplerCube))}
 
 
+def check_effects(scene: str, effects, known) -> None:
+    """ValueError naming the effects of ``effects`` that scene ``scene`` does not have (``known``)."""
+    unknown = sorted(set(effects) - set(known))
+    if unknown:
+        raise ValueError(f"effects: unknown effect {', '.join(unknown)}; the {scene} scene has {', '.join(known)}")
+
+
 def with_glsl_shaders(frame: Frame, compile="auto") -> Frame:
     """The same frame with every pass's program translated from its GLSL twin (softgl.frontend)."""
     from shaders_py import glsl_stage

@@ -28,16 +28,17 @@ from ..io import check_output_path, write_image
 from ..numba_config import use_backend
 
 def _scenes() -> dict:
-    from . import earth, envmap_scene, orbit
+    from . import earth, envmap_scene, orbit, snell_scene
 
     return {"earth": (earth.EarthScene, earth.render), "envmap": (envmap_scene.EnvmapScene, envmap_scene.render),
-            "orbit": (orbit.OrbitScene, orbit.render)}
+            "orbit": (orbit.OrbitScene, orbit.render), "snell": (snell_scene.SnellScene, snell_scene.render)}
 
 
 def _all_effects(name: str) -> tuple[str, ...]:
-    from shaders_py import earth, envmap
+    from shaders_py import earth, envmap, snell
 
-    return {"earth": earth.EFFECTS, "envmap": envmap.EFFECTS, "orbit": earth.EFFECTS + ("mirror",)}[name]
+    return {"earth": earth.EFFECTS, "envmap": envmap.EFFECTS, "orbit": earth.EFFECTS + ("mirror",),
+            "snell": snell.EFFECTS}[name]
 
 
 _INTERNAL_FIELDS = ("stats", "notes")
