@@ -136,7 +136,7 @@ def _convert(args) -> None:
     from .envmap.convert import convert_file
 
     started = time.perf_counter()
-    written = convert_file(args.input, args.output, to=args.to, size=args.size)
+    written = convert_file(args.input, args.output, to=args.to, size=args.size, source=args.source)
     progress.say(f"softgl convert: wrote {', '.join(written)} in {time.perf_counter() - started:.1f} s")
 
 
@@ -188,6 +188,10 @@ def _convert_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("output")
     p.add_argument("--to", required=True, metavar="cube|cross|equirect|spheremap",
                    help="cube: six face files STEM_px.EXT ... STEM_nz.EXT; cross: one 4:3 image")
+    p.add_argument("--from", dest="source", default=None, metavar="equirect|cube|cross|spheremap|mirrorball",
+                   help="the input's kind (default: told by its shape); mirrorball: a photograph of a mirror ball "
+                        "cropped to it, also writing STEM_solid_angle.exr (each output texel's solid angle in "
+                        "ball pixels)")
     p.add_argument("--size", type=_size_or_n, default=None,
                    help="WxH of the output (a face for cube and cross); N is the face size for cube and "
                         "cross, the height for equirect (width 2N), the side for spheremap")

@@ -9,6 +9,12 @@ them; faces and crosses in file order, as GL programs upload them):
 * six faces: ``IN`` names a file that does not exist but ``STEM_px.EXT`` ... ``STEM_nz.EXT``
   do (``IN`` is ``STEM.EXT``, or any one of the six).
 
+``--from`` names the input's kind instead (equirect, cube, cross, spheremap) and is
+checked against its shape; ``--from mirrorball`` reads a square photograph of a mirror
+ball cropped to the ball, which is a sphere map (:mod:`softgl.envmap.mirrorball`), and
+writes beside an ``equirect`` or ``cube`` output ``STEM_solid_angle.exr``: the solid
+angle of every output texel in ball pixels (an equirect, or a 4:3 cross of the faces).
+
 Outputs (``--to``):
 
 * ``cube``: six files ``STEM_px.EXT, STEM_nx, STEM_py, STEM_ny, STEM_pz, STEM_nz`` beside
@@ -36,11 +42,15 @@ from .. import progress
 from ..io import check_output_path, read_image, write_image
 from .cross import cross_layout_of, cross_to_faces, faces_to_cross
 from .cube import FACE_SUFFIXES
+from .mirrorball import texels_in_ball_pixels
 from .orientation import faces_from_gl, faces_to_gl
 from .resample import (check_faces, cube_to_equirect, cube_to_spheremap, equirect_to_cube,
                        equirect_to_spheremap, spheremap_to_cube, spheremap_to_equirect)
 
 TARGETS = ("cube", "cross", "equirect", "spheremap")
+#: ``--from`` values and the kind of map each one is.
+SOURCES = {"equirect": "equirect", "cube": "cube", "cross": "cube", "spheremap": "spheremap",
+           "mirrorball": "spheremap"}
 
 
 def face_paths(path) -> list[str]:
@@ -186,8 +196,18 @@ def _converted(kind, array, output, to, size, up, convention, layout) -> list[tu
     return [(os.fspath(output), out, True)]
 
 
+def _solid_angle_file(output, to: str, ball_size: int, size: int, up: str) -> tuple[str, np.ndarray, bool]:
+    """The ``STEM_solid_angle.exr`` file written beside a mirror ball's conversion."""
+    stem = os.path.splitext(os.fspath(output))[0]
+    ratio = texels_in_ball_pixels(ball_size, "equirect" if to == "equirect" else "cube", size, up)
+    image = ratio[..., None].astype(np.float32)
+    if to == "equirect":
+        return f"{stem}_solid_angle.exr", image, True
+    return f"{stem}_solid_angle.exr", faces_to_cross(image), False
+
+
 def convert_file(input, output, to: str, size: int | tuple[int, int] | None = None, up: str = "y",
-                 convention: str = "gl", layout: str = "horizontal") -> list[str]:
+                 convention: str = "gl", layout: str = "horizontal", source: str | None = None) -> list[str]:
     """Convert the environment map file ``input`` to ``output`` (see the module docstring).
 
     Returns the paths written. Raises ValueError naming the argument or file for a bad
@@ -196,13 +216,23 @@ def convert_file(input, output, to: str, size: int | tuple[int, int] | None = No
     """
     if to not in TARGETS:
         raise ValueError(f"--to: unknown value {to!r}; expected one of {', '.join(TARGETS)}")
+    if source is not None and source not in SOURCES:
+        raise ValueError(f"--from: unknown value {source!r}; expected one of {', '.join(SOURCES)}")
+    if source == "mirrorball" and to not in ("equirect", "cube"):
+        raise ValueError(f"--from mirrorball: expected --to equirect or cube, got {to!r}")
     size = _size_number(to, size)
     for path in face_paths(output) if to == "cube" else [os.fspath(output)]:
         check_output_path(path)
     with progress.task(f"convert to {to}", total=3) as task:
         kind, array = read_envmap(input, convention)
+        if source is not None and SOURCES[source] != kind:
+            raise ValueError(f"--from {source}: {input} is laid out as {kind} "
+                             f"({array.shape[1]}x{array.shape[0]}), not {SOURCES[source]}")
         task.step("read")
-        files = _converted(kind, array, output, to, size or _default_size(kind, array, to), up, convention, layout)
+        size = size or _default_size(kind, array, to)
+        files = _converted(kind, array, output, to, size, up, convention, layout)
+        if source == "mirrorball":
+            files.append(_solid_angle_file(output, to, array.shape[0], size, up))
         task.step("resampled")
         _write_all(files)
         task.step("written")
