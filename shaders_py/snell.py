@@ -37,12 +37,6 @@ def underwater(origin, r, travelled, u):
     return sg.mix(u.water_colour, sand, sg.exp(-(travelled + s) / u.visibility))
 
 
-def vertex(v, u):
-    """A full-screen triangle; ``v_dir`` is the world direction through each corner."""
-    world = sg.vec4(v.a_ndc, 1.0, 1.0) @ u.world_from_clip.T
-    return {"gl_Position": sg.vec4(v.a_ndc, 0.0, 1.0), "v_dir": world[:, :3] / world[:, 3:4] - u.eye}
-
-
 def make_fragment(effects):
     """The fragment shader for a set of ``EFFECTS``."""
     effects = frozenset(effects)

@@ -28,18 +28,19 @@ from ..io import check_output_path, write_image
 from ..numba_config import use_backend
 
 def _scenes() -> dict:
-    from . import earth, envmap_scene, mirrorball_scene, orbit, snell_scene
+    from . import earth, envmap_scene, mirrorball_scene, orbit, room_scene, snell_scene
 
     return {"earth": (earth.EarthScene, earth.render), "envmap": (envmap_scene.EnvmapScene, envmap_scene.render),
             "orbit": (orbit.OrbitScene, orbit.render), "snell": (snell_scene.SnellScene, snell_scene.render),
-            "mirrorball": (mirrorball_scene.MirrorballScene, mirrorball_scene.render)}
+            "mirrorball": (mirrorball_scene.MirrorballScene, mirrorball_scene.render),
+            "room": (room_scene.RoomScene, room_scene.render)}
 
 
 def _all_effects(name: str) -> tuple[str, ...]:
-    from shaders_py import earth, envmap, mirrorball, snell
+    from shaders_py import earth, envmap, mirrorball, mirrors, snell
 
     return {"earth": earth.EFFECTS, "envmap": envmap.EFFECTS, "orbit": earth.EFFECTS + ("mirror",),
-            "snell": snell.EFFECTS, "mirrorball": mirrorball.EFFECTS}[name]
+            "snell": snell.EFFECTS, "mirrorball": mirrorball.EFFECTS, "room": mirrors.EFFECTS}[name]
 
 
 _INTERNAL_FIELDS = ("stats", "notes")

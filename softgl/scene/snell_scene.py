@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 import softgl as sg
-from shaders_py import snell as shader
+from shaders_py import fullscreen, snell as shader
 
 from . import environments, transforms
 from .envmap_scene import FULLSCREEN, TRILINEAR
@@ -87,7 +87,7 @@ def build_frame(scene: SnellScene) -> Frame:
                     floor_depth=np.float32(scene.floor_depth), visibility=np.float32(scene.visibility),
                     water_colour=np.float32(scene.water_colour))
     effects = sorted(scene.effects)
-    program = sg.Program(vertex=shader.vertex, fragment=shader.make_fragment(effects))
+    program = sg.Program(vertex=fullscreen.vertex, fragment=shader.make_fragment(effects))
     return Frame(scene.width, scene.height, uniforms,
                  [Pass("surface", program, "snell", ("VERTEX_SNELL", "FRAGMENT_SNELL"), {"a_ndc": FULLSCREEN},
                        depth_test=False, effect_defines=tuple(f"EFFECT_{e.upper()}" for e in effects))])

@@ -33,9 +33,11 @@ def _set_uniform(member, value):
     value = np.asarray(value)
     if value.dtype == np.bool_:
         member.value = bool(value)
-    elif value.ndim == 2:   # GLSL matrices are column-major
+    elif value.dtype.kind in "iu":
+        member.write(np.ascontiguousarray(value, np.int32).tobytes())
+    elif value.ndim == 2 and member.array_length == 1:   # a matrix: GLSL's are column-major
         member.write(np.ascontiguousarray(value.T, np.float32).tobytes())
-    else:
+    else:                                                # vectors, and arrays of them row by row
         member.write(np.ascontiguousarray(value, np.float32).tobytes())
 
 

@@ -1,0 +1,106 @@
+"""Mirror balls in a room, ray-cast per pixel: the cube map's limits beside the exact answer.
+
+Python twin of ``mirrors.glsl``. Every pixel's ray (from ``eye`` through the pixel,
+``world_from_clip``) is intersected with up to three mirror balls (``centres``,
+``radii``; a ball with ``hidden`` 1 is absent) and the room, the box ``|x|, |y|, |z| <=
+room_half`` whose walls are analytic (:func:`wall_colour`). Effects:
+
+* ``room``: a ray that meets no ball shows the wall it reaches;
+* ``mirror``: ball ``i`` reflects its own cube map ``cube0|1|2`` along R, the
+  environment taken as infinitely far (the lecture's first limit);
+* ``parallax``: with ``mirror``, the lookup is box-projected: R from the hit point
+  meets the room's box, and the map (captured at the ball's centre) is read towards
+  that wall point, which is exact for the walls seen from a convex ball;
+* ``trace``: the reference, no map at all: the reflected ray is followed exactly, off
+  other balls up to ``max_bounces`` times, to the wall it reaches (black where it would
+  meet yet another ball).
+
+Each ball's map is looked up only at the fragments that see that ball.
+"""
+import numpy as np
+
+import softgl as sg
+from shaders_py.masked import texture_where
+
+EFFECTS = ("room", "mirror", "parallax", "trace")
+BALLS = 3
+NO_HIT = np.float32(1e30)
+
+
+def wall_hit(origin, d, u):
+    """The point ``(k, 3)`` where ``origin + t d`` (inside the room) leaves it."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (sg.sign(d) * u.room_half - origin) / d
+    t = np.where(np.isfinite(t), t, NO_HIT)
+    return origin + d * sg.min(sg.min(t[:, 0:1], t[:, 1:2]), t[:, 2:3])
+
+
+def wall_colour(p, u):
+    """Radiance ``(k, 3)`` of the wall at ``p``: one tint per wall, a checker of half-metre squares and a lamp above."""
+    a = sg.abs(p) / u.room_half
+    on_x = (a[:, 0:1] >= a[:, 1:2]) & (a[:, 0:1] >= a[:, 2:3])
+    on_y = ~on_x & (a[:, 1:2] >= a[:, 2:3])
+    positive = np.where(on_x, p[:, 0:1], np.where(on_y, p[:, 1:2], p[:, 2:3])) > 0
+    tint = np.where(on_x, np.where(positive, np.float32([0.85, 0.30, 0.25]), np.float32([0.25, 0.55, 0.85])),
+                    np.where(on_y, np.where(positive, np.float32([0.95, 0.95, 0.90]), np.float32([0.45, 0.42, 0.38])),
+                             np.where(positive, np.float32([0.30, 0.75, 0.35]), np.float32([0.90, 0.75, 0.25]))))
+    cells = sg.floor(2.0 * p)
+    across = np.where(on_x, cells[:, 0:1], np.where(on_y, cells[:, 1:2], cells[:, 2:3]))   # the wall's own axis
+    checker = sg.mod(cells[:, 0:1] + cells[:, 1:2] + cells[:, 2:3] - across, 2.0)
+    lamp = (on_y & positive & (sg.length(p[:, 0:3:2]) < 0.6 * u.room_half)).astype(np.float32)
+    return tint * (0.55 + 0.45 * checker) + lamp * np.float32([1.5, 1.4, 1.2])
+
+
+def ball_hit(origin, d, u):
+    """Nearest ball along ``origin + t d``, t > 1e-4: ``(t (k, 1), index (k,))``, t = NO_HIT and index -1 for none."""
+    best = np.full(origin.shape[:1] + (1,), NO_HIT, np.float32)
+    index = np.full(origin.shape[:1], -1)
+    for i in range(BALLS):
+        if u.hidden[i] > 0.5:
+            continue
+        oc = origin - u.centres[i]
+        b = sg.dot(oc, d)
+        disc = b * b - (sg.dot(oc, oc) - u.radii[i] * u.radii[i])
+        t = -b - sg.sqrt(sg.max(disc, 0.0))
+        closer = (disc >= 0) & (t > 1e-4) & (t < best)
+        best = np.where(closer, t, best)
+        index = np.where(closer[:, 0], i, index)
+    return best, index
+
+
+def make_fragment(effects):
+    """The fragment shader for a set of ``EFFECTS``."""
+    effects = frozenset(effects)
+
+    def fragment(f, u):
+        d = sg.normalize(f.v_dir)
+        origin = np.zeros_like(d) + u.eye
+        t, index = ball_hit(origin, d, u)
+        on_ball = index >= 0
+        colour = np.zeros_like(d)
+        if "room" in effects:
+            colour = np.where(on_ball[:, None], colour, wall_colour(wall_hit(origin, d, u), u))
+        p = origin + d * np.where(on_ball[:, None], t, 0.0)
+        n = sg.normalize(p - u.centres[np.maximum(index, 0)])
+        r = sg.reflect(d, n)
+        if "trace" in effects:
+            live = on_ball
+            for _ in range(int(u.max_bounces)):
+                t2, index2 = ball_hit(p, r, u)
+                bounced = live & (index2 >= 0)
+                p = np.where(bounced[:, None], p + r * t2, p)
+                n2 = sg.normalize(p - u.centres[np.maximum(index2, 0)])
+                r = np.where(bounced[:, None], sg.reflect(r, n2), r)
+                live = bounced
+            _, last = ball_hit(p, r, u)
+            colour = np.where(on_ball[:, None], wall_colour(wall_hit(p, r, u), u), colour)
+            colour = np.where((live & (last >= 0))[:, None], np.float32(0.0), colour)   # bounces left unfollowed
+        elif "mirror" in effects:
+            lookup = wall_hit(p, r, u) - u.centres[np.maximum(index, 0)] if "parallax" in effects else r
+            for i, cube in enumerate((u.cube0, u.cube1, u.cube2)):
+                mine = index == i
+                if u.hidden[i] < 0.5:
+                    colour = np.where(mine[:, None], texture_where(cube, lookup, mine)[:, :3], colour)
+        return sg.vec4(colour, 1.0)
+
+    return fragment
