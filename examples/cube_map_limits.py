@@ -9,7 +9,10 @@
    from the others' maps, bounce by bounce (balls_bounce_N.png); the change per bounce
    and the PSNR against the traced inter-reflections (balls_reference.png), on the
    pixels where one ball is seen in another.
-3. One map per object: the seconds and bytes of 1, 2 and 3 dynamic maps.
+3. No self-reflection: a mirror torus, its cube map (torus_mapped.png) beside the
+   traced reference (torus_reference.png) and their difference (torus_error.png); PSNR
+   where the torus sees itself and elsewhere on it.
+4. One map per object: the seconds and bytes of 1, 2 and 3 dynamic maps.
 """
 import time
 
@@ -54,7 +57,20 @@ for bounces in range(1, 6):
           f"whole image {psnr(color, reference):5.1f} dB{change}")
     previous = color
 
-print("3. one map per object (cube face 128, RGBA float32 with mipmaps), one round:")
+print("3. a torus: its cube map cannot hold the torus itself")
+view = dict(torus=True, eye=(0.1, -0.9, 1.0), target=(0.1, -1.75, -0.4), samples=2)
+_, walls = render(effects=("room",), **view)
+_, first_only = render(effects=("room", "trace"), max_bounces=0, **view)
+torus = walls[..., :3].max(axis=-1) < 0.05
+sees_itself = torus & (first_only[..., :3].max(axis=-1) < 0.02)
+_, reference = render("torus_reference.png", effects=("room", "trace"), **view)
+_, mapped = render("torus_mapped.png", effects=("room", "mirror", "parallax"), **view)
+write_image("torus_error.png", np.clip(4 * np.abs(mapped - reference), 0, 1)[..., :3])
+print(f"   {sees_itself.sum()} of {torus.sum()} torus pixels see the torus: PSNR there "
+      f"{psnr(mapped[sees_itself], reference[sees_itself]):5.1f} dB, elsewhere on it "
+      f"{psnr(mapped[torus & ~sees_itself], reference[torus & ~sees_itself]):5.1f} dB")
+
+print("4. one map per object (cube face 128, RGBA float32 with mipmaps), one round:")
 for balls in (1, 2, 3):
     started = time.perf_counter()
     scene, _ = render(balls=balls, samples=1)

@@ -1,4 +1,4 @@
-// Mirror balls in a room: the GLSL original of mirrors.py (same algorithm, same names).
+// Mirror balls or a torus in a room: the GLSL original of mirrors.py (same algorithm, same names).
 // Stages: VERTEX_MIRRORS / FRAGMENT_MIRRORS; effects: EFFECT_ROOM, EFFECT_MIRROR,
 // EFFECT_PARALLAX, EFFECT_TRACE.
 
@@ -9,6 +9,9 @@ uniform float radii[3];
 uniform float hidden[3];
 uniform float room_half;
 uniform int max_bounces;
+uniform float torus;
+uniform float torus_major;
+uniform float torus_minor;
 uniform samplerCube cube0;
 uniform samplerCube cube1;
 uniform samplerCube cube2;
@@ -27,6 +30,7 @@ void main() {
 in vec3 v_dir;
 out vec4 fColor;
 const float NO_HIT = 1e30;
+const int MARCH_STEPS = 96;
 
 vec3 wall_hit(vec3 origin, vec3 d) {
     vec3 t = (sign(d) * room_half - origin) / d;
@@ -64,32 +68,63 @@ float ball_hit(vec3 origin, vec3 d, out int index) {
     return best;
 }
 
+float torus_distance(vec3 p) {
+    vec3 q = p - centres[0];
+    float ring = length(vec2(q.x, q.z)) - torus_major;
+    return length(vec2(ring, q.y)) - torus_minor;
+}
+
+vec3 torus_normal(vec3 p) {
+    vec3 q = p - centres[0];
+    vec3 around = torus_major * normalize(vec3(q.x, 0.0, q.z));
+    return normalize(q - around);
+}
+
+float torus_hit(vec3 origin, vec3 d, out int index) {
+    float t = 2e-3;
+    for (int k = 0; k < MARCH_STEPS; ++k) t = min(t + torus_distance(origin + d * t), 20.0);
+    bool hit = abs(torus_distance(origin + d * t)) < 1e-3 && t < 20.0;
+    index = hit ? 0 : -1;
+    return hit ? t : NO_HIT;
+}
+
+float object_hit(vec3 origin, vec3 d, out int index) {
+    if (torus > 0.5) {
+        if (hidden[0] > 0.5) { index = -1; return NO_HIT; }
+        return torus_hit(origin, d, index);
+    }
+    return ball_hit(origin, d, index);
+}
+
+vec3 object_normal(vec3 p, int index) {
+    return torus > 0.5 ? torus_normal(p) : normalize(p - centres[max(index, 0)]);
+}
+
 void main() {
     vec3 d = normalize(v_dir);
     int index;
-    float t = ball_hit(eye, d, index);
+    float t = object_hit(eye, d, index);
     bool on_ball = index >= 0;
     vec3 colour = vec3(0.0);
 #ifdef EFFECT_ROOM
     if (!on_ball) colour = wall_colour(wall_hit(eye, d));
 #endif
     vec3 p = eye + d * (on_ball ? t : 0.0);
-    vec3 n = normalize(p - centres[max(index, 0)]);
-    vec3 r = reflect(d, n);
+    vec3 r = reflect(d, object_normal(p, index));
 #if defined(EFFECT_TRACE)
     bool live = on_ball;
     for (int k = 0; k < max_bounces; ++k) {
         int index2;
-        float t2 = ball_hit(p, r, index2);
+        float t2 = object_hit(p, r, index2);
         bool bounced = live && index2 >= 0;
         if (bounced) {
             p = p + r * t2;
-            r = reflect(r, normalize(p - centres[max(index2, 0)]));
+            r = reflect(r, object_normal(p, index2));
         }
         live = bounced;
     }
     int last;
-    ball_hit(p, r, last);
+    object_hit(p, r, last);
     if (on_ball) colour = (live && last >= 0) ? vec3(0.0) : wall_colour(wall_hit(p, r));
 #elif defined(EFFECT_MIRROR)
 #ifdef EFFECT_PARALLAX

@@ -3,7 +3,10 @@
 Python twin of ``mirrors.glsl``. Every pixel's ray (from ``eye`` through the pixel,
 ``world_from_clip``) is intersected with up to three mirror balls (``centres``,
 ``radii``; a ball with ``hidden`` 1 is absent) and the room, the box ``|x|, |y|, |z| <=
-room_half`` whose walls are analytic (:func:`wall_colour`). Effects:
+room_half`` whose walls are analytic (:func:`wall_colour`). With ``torus`` 1 the
+first slot is instead a mirror torus about ``centres[0]`` (axis +Y, radii
+``torus_major``, ``torus_minor``), found by sphere tracing its distance function: a
+concave object, which sees itself. Effects:
 
 * ``room``: a ray that meets no ball shows the wall it reaches;
 * ``mirror``: ball ``i`` reflects its own cube map ``cube0|1|2`` along R, the
@@ -12,8 +15,8 @@ room_half`` whose walls are analytic (:func:`wall_colour`). Effects:
   meets the room's box, and the map (captured at the ball's centre) is read towards
   that wall point, which is exact for the walls seen from a convex ball;
 * ``trace``: the reference, no map at all: the reflected ray is followed exactly, off
-  other balls up to ``max_bounces`` times, to the wall it reaches (black where it would
-  meet yet another ball).
+  other objects (and the torus off itself) up to ``max_bounces`` times, to the wall it
+  reaches (black where it would meet yet another).
 
 Each ball's map is looked up only at the fragments that see that ball.
 """
@@ -25,6 +28,7 @@ from shaders_py.masked import texture_where
 EFFECTS = ("room", "mirror", "parallax", "trace")
 BALLS = 3
 NO_HIT = np.float32(1e30)
+MARCH_STEPS = 96
 
 
 def wall_hit(origin, d, u):
@@ -51,6 +55,44 @@ def wall_colour(p, u):
     return tint * (0.55 + 0.45 * checker) + lamp * np.float32([1.5, 1.4, 1.2])
 
 
+def torus_distance(p, u):
+    """Signed distance ``(k, 1)`` from ``p`` to the torus."""
+    q = p - u.centres[0]
+    ring = sg.length(sg.vec2(q[:, 0:1], q[:, 2:3])) - u.torus_major
+    return sg.length(sg.vec2(ring, q[:, 1:2])) - u.torus_minor
+
+
+def torus_normal(p, u):
+    q = p - u.centres[0]
+    around = u.torus_major * sg.normalize(sg.vec3(q[:, 0:1], np.zeros_like(q[:, :1]), q[:, 2:3]))
+    return sg.normalize(q - around)
+
+
+def torus_hit(origin, d, u):
+    """The torus along ``origin + t d`` by sphere tracing from t = 2e-3: ``(t (k, 1), index (k,))`` as :func:`object_hit`."""
+    t = np.full(origin.shape[:1] + (1,), 2e-3, np.float32)
+    for _ in range(MARCH_STEPS):
+        t = sg.min(t + torus_distance(origin + d * t, u), 20.0)
+    hit = (sg.abs(torus_distance(origin + d * t, u)) < 1e-3) & (t < 20.0)
+    return np.where(hit, t, NO_HIT), np.where(hit[:, 0], 0, -1)
+
+
+def object_hit(origin, d, u):
+    """Nearest object along ``origin + t d``: ``(t (k, 1), index (k,))``, t = NO_HIT and index -1 for none."""
+    if u.torus > 0.5:
+        if u.hidden[0] > 0.5:
+            return np.full(origin.shape[:1] + (1,), NO_HIT, np.float32), np.full(origin.shape[:1], -1)
+        return torus_hit(origin, d, u)
+    return ball_hit(origin, d, u)
+
+
+def object_normal(p, index, u):
+    """The unit normal ``(k, 3)`` at ``p`` on object ``index``."""
+    if u.torus > 0.5:
+        return torus_normal(p, u)
+    return sg.normalize(p - u.centres[np.maximum(index, 0)])
+
+
 def ball_hit(origin, d, u):
     """Nearest ball along ``origin + t d``, t > 1e-4: ``(t (k, 1), index (k,))``, t = NO_HIT and index -1 for none."""
     best = np.full(origin.shape[:1] + (1,), NO_HIT, np.float32)
@@ -75,24 +117,22 @@ def make_fragment(effects):
     def fragment(f, u):
         d = sg.normalize(f.v_dir)
         origin = np.zeros_like(d) + u.eye
-        t, index = ball_hit(origin, d, u)
+        t, index = object_hit(origin, d, u)
         on_ball = index >= 0
         colour = np.zeros_like(d)
         if "room" in effects:
             colour = np.where(on_ball[:, None], colour, wall_colour(wall_hit(origin, d, u), u))
         p = origin + d * np.where(on_ball[:, None], t, 0.0)
-        n = sg.normalize(p - u.centres[np.maximum(index, 0)])
-        r = sg.reflect(d, n)
+        r = sg.reflect(d, object_normal(p, index, u))
         if "trace" in effects:
             live = on_ball
             for _ in range(int(u.max_bounces)):
-                t2, index2 = ball_hit(p, r, u)
+                t2, index2 = object_hit(p, r, u)
                 bounced = live & (index2 >= 0)
                 p = np.where(bounced[:, None], p + r * t2, p)
-                n2 = sg.normalize(p - u.centres[np.maximum(index2, 0)])
-                r = np.where(bounced[:, None], sg.reflect(r, n2), r)
+                r = np.where(bounced[:, None], sg.reflect(r, object_normal(p, index2, u)), r)
                 live = bounced
-            _, last = ball_hit(p, r, u)
+            _, last = object_hit(p, r, u)
             colour = np.where(on_ball[:, None], wall_colour(wall_hit(p, r, u), u), colour)
             colour = np.where((live & (last >= 0))[:, None], np.float32(0.0), colour)   # bounces left unfollowed
         elif "mirror" in effects:

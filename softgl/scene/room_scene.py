@@ -1,6 +1,6 @@
-"""Mirror balls in a room: three of the cube map's limits, each beside the exact answer.
+"""Mirror objects in a room: the four limits of cube-map reflections, each beside the exact answer.
 
-The lecture lists four limits of cube-map reflections; this scene shows three
+The lecture lists four limits of cube-map reflections; this scene shows them
 (:mod:`shaders_py.mirrors`), with ``effects`` choosing the answer:
 
 * *the environment is assumed infinitely far*: ``room,mirror`` reads each ball's map
@@ -15,7 +15,9 @@ The lecture lists four limits of cube-map reflections; this scene shows three
 * *one map per object*: every ball needs its own six renders each round;
   ``stats["maps"]`` records their seconds and bytes.
 
-The fourth, a concave object's self-reflection, is ``examples/cube_map_limits.py``'s.
+* *no self-reflection*: ``torus`` puts a mirror torus in the room instead of balls; its
+  cube map, captured at its centre without it, cannot show the torus in itself, while
+  ``trace`` follows its rays off itself.
 """
 from __future__ import annotations
 
@@ -37,6 +39,8 @@ from .frame import Frame, Pass, check_effects, render_frame
 LAYOUTS = {1: ([[0.7, -1.2, -0.6]], 0.8),
            2: ([[-0.55, -1.5, -0.5], [0.55, -1.5, -0.5]], 0.5),
            3: ([[-0.55, -1.5, -0.5], [0.55, -1.5, -0.5], [0.0, -1.5, 0.45]], 0.5)}
+#: The torus: centre, major and minor radius, lying on the floor.
+TORUS = ((0.1, -1.7, -0.4), 0.7, 0.3)
 
 
 @dataclass
@@ -52,6 +56,7 @@ class RoomScene:
     height: int = 480
     effects: tuple[str, ...] = ("room", "mirror", "parallax")
     balls: int = 1
+    torus: bool = False
     bounces: int = 1
     max_bounces: int = 6
     cube_size: int = 128
@@ -76,19 +81,24 @@ class RoomScene:
         if len(self.eye) != 3 or np.abs(self.eye).max() >= self.room_half:
             raise ValueError(f"eye: expected a point inside the room (|x|, |y|, |z| < {self.room_half}), got {self.eye}")
 
+    def objects(self) -> int:
+        """How many objects have a map: the balls, or the torus alone."""
+        return 1 if self.torus else self.balls
+
     def layout(self) -> tuple[np.ndarray, np.ndarray]:
-        """Centres ``(3, 3)`` and radii ``(3,)`` float32, the unused slots zero."""
-        centres, radius = LAYOUTS[self.balls]
+        """Centres ``(3, 3)`` and radii ``(3,)`` float32, the unused slots zero (the torus: its centre first)."""
+        centres, radius = ([TORUS[0]], 0.0) if self.torus else LAYOUTS[self.balls]
         c = np.zeros((shader.BALLS, 3), np.float32)
-        c[:self.balls] = centres
-        return c, np.float32([radius] * self.balls + [0.0] * (shader.BALLS - self.balls))
+        c[:len(centres)] = centres
+        return c, np.float32([radius] * len(centres) + [0.0] * (shader.BALLS - len(centres)))
 
 
 def _uniforms(scene: RoomScene, eye, clip_from_world, hidden, cubes) -> dict:
     centres, radii = scene.layout()
     return dict(eye=np.float32(eye), world_from_clip=np.linalg.inv(clip_from_world).astype(np.float32),
                 centres=centres, radii=radii, hidden=np.float32(hidden), room_half=np.float32(scene.room_half),
-                max_bounces=np.int32(scene.max_bounces), **{f"cube{i}": c for i, c in enumerate(cubes)})
+                max_bounces=np.int32(scene.max_bounces), torus=np.float32(scene.torus),
+                torus_major=np.float32(TORUS[1]), torus_minor=np.float32(TORUS[2]), **{f"cube{i}": c for i, c in enumerate(cubes)})
 
 
 def _frame(scene: RoomScene, width: int, height: int, effects, uniforms) -> Frame:
@@ -109,8 +119,8 @@ def dynamic_maps(scene: RoomScene, cubes: list, first_round: bool) -> list:
     centres, _ = scene.layout()
     maps = list(cubes)
     started = time.perf_counter()
-    for i in range(scene.balls):
-        hidden = [1.0 if first_round or j == i or j >= scene.balls else 0.0 for j in range(shader.BALLS)]
+    for i in range(scene.objects()):
+        hidden = [1.0 if first_round or j == i or j >= scene.objects() else 0.0 for j in range(shader.BALLS)]
 
         def face(camera, size, hidden=hidden, i=i):
             uniforms = _uniforms(scene, centres[i], camera.projection @ camera.view, hidden, cubes)
@@ -120,9 +130,9 @@ def dynamic_maps(scene: RoomScene, cubes: list, first_round: bool) -> list:
         faces = render_cube_map(face, scene.cube_size, position=centres[i], near=0.01, far=10.0)
         maps[i] = sg.samplerCube(sg.TextureCube(faces, mipmaps=True), TRILINEAR)
     seconds = time.perf_counter() - started
-    levels = sum(maps[i].texture.level(d, 0).nbytes * 6 for i in range(scene.balls)
+    levels = sum(maps[i].texture.level(d, 0).nbytes * 6 for i in range(scene.objects())
                  for d in range(maps[i].texture.n_levels))
-    scene.stats.setdefault("maps", []).append({"maps": scene.balls, "seconds": seconds, "bytes": levels})
+    scene.stats.setdefault("maps", []).append({"maps": scene.objects(), "seconds": seconds, "bytes": levels})
     return maps
 
 
@@ -135,7 +145,7 @@ def build_frame(scene: RoomScene) -> Frame:
             cubes = dynamic_maps(scene, cubes, first_round=bounce == 0)
     clip_from_world = (transforms.clip_from_view(scene.fov, scene.width / scene.height, 0.01, 10.0)
                        @ transforms.view_from_world(scene.eye, scene.target))
-    hidden = [0.0 if j < scene.balls else 1.0 for j in range(shader.BALLS)]
+    hidden = [0.0 if j < scene.objects() else 1.0 for j in range(shader.BALLS)]
     return _frame(scene, scene.width * scene.samples, scene.height * scene.samples, scene.effects,
                   _uniforms(scene, scene.eye, clip_from_world, hidden, cubes))
 

@@ -34,6 +34,20 @@ def test_inter_reflections_converge_bounce_by_bounce():
     assert psnr(images[-1][inter], reference[inter]) > psnr(images[0][inter], reference[inter])
 
 
+def test_the_torus_map_misses_its_own_reflection():
+    view = dict(torus=True, samples=2, eye=(0.1, -0.9, 1.0), target=(0.1, -1.75, -0.4))
+    _, walls = _render(effects=("room",), **view)
+    _, first_only = _render(effects=("room", "trace"), max_bounces=0, **view)   # black where it sees itself
+    torus = walls[..., :3].max(axis=-1) < 0.05
+    sees_itself = torus & (first_only[..., :3].max(axis=-1) < 0.02)
+    assert sees_itself.sum() > 20
+    _, reference = _render(effects=("room", "trace"), **view)
+    scene, mapped = _render(effects=("room", "mirror", "parallax"), **view)
+    assert scene.stats["maps"][0]["maps"] == 1
+    elsewhere = torus & ~sees_itself
+    assert psnr(mapped[sees_itself], reference[sees_itself]) < psnr(mapped[elsewhere], reference[elsewhere]) - 8.0
+
+
 def test_only_the_effects_called_for_run():
     traced, _ = _render(balls=3, effects=("room", "trace"))
     assert sum(traced.stats["lookups"].values()) == 0 and "maps" not in traced.stats
@@ -56,9 +70,11 @@ def test_bad_options_are_named():
             room_scene.RoomScene(**options).validate()
 
 
+@pytest.mark.parametrize("torus", [False, True], ids=["balls", "torus"])
 @pytest.mark.parametrize("effects, min_psnr", [(("room", "trace"), 100.0), (("room", "mirror", "parallax"), 40.0)])
-def test_the_glsl_twin_renders_the_python_image(effects, min_psnr):
-    frame = room_scene.build_frame(room_scene.RoomScene(width=48, height=36, balls=3, cube_size=16, effects=effects))
+def test_the_glsl_twin_renders_the_python_image(effects, min_psnr, torus):
+    frame = room_scene.build_frame(room_scene.RoomScene(width=48, height=36, balls=3, torus=torus, cube_size=16,
+                                                        effects=effects))
     assert psnr(render_frame(frame), render_frame(with_glsl_shaders(frame, compile=False))) >= min_psnr
 
 
