@@ -69,7 +69,7 @@ def torus_normal(p, u):
 
 
 def torus_hit(origin, d, u):
-    """The torus along ``origin + t d`` by sphere tracing from t = 2e-3: ``(t (k, 1), index (k,))`` as :func:`object_hit`."""
+    """The torus along ``origin + t d``, sphere-traced from t = 2e-3: ``(t (k, 1), index (k,))`` as :func:`object_hit`."""
     t = np.full(origin.shape[:1] + (1,), 2e-3, np.float32)
     for _ in range(MARCH_STEPS):
         t = sg.min(t + torus_distance(origin + d * t, u), 20.0)

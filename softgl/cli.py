@@ -167,7 +167,7 @@ def _render_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--object", default=None,
                    help="envmap: the object, sphere | torus | a Wavefront OBJ file")
     p.add_argument("--environment", default=None,
-                   help="envmap, snell: mars | moon | grossmugl (real panoramas, Debian's stellarium-data) "
+                   help="envmap, snell, mirrorball: mars | moon | grossmugl (real panoramas, Debian's stellarium-data) "
                         "| sky (procedural) | FILE (an equirect, a cross, or six comma-separated faces)")
     p.add_argument("--backend", choices=("numba", "numpy"), default="numba")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",

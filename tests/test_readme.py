@@ -69,6 +69,8 @@ def test_command_runs_as_written(workdir, command, capsys):
         return
     if argv[0] == "convert" and argv[1] in ("cube.png", "cross.png"):     # reads a previous command's output
         assert main(["convert", "panorama.jpg", argv[1], "--to", argv[1][:-4], "--size", "8"]) == 0
+    if argv[0] == "convert" and argv[1] == "ball.png":                    # the mirror ball the README renders
+        assert main(["render", "mirrorball", "--environment", "sky", "--size", "16", "-o", "ball.png"]) == 0
     code = main(_tiny(argv))
     err = capsys.readouterr().err
     assert code == 0, err

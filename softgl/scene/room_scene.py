@@ -98,7 +98,8 @@ def _uniforms(scene: RoomScene, eye, clip_from_world, hidden, cubes) -> dict:
     return dict(eye=np.float32(eye), world_from_clip=np.linalg.inv(clip_from_world).astype(np.float32),
                 centres=centres, radii=radii, hidden=np.float32(hidden), room_half=np.float32(scene.room_half),
                 max_bounces=np.int32(scene.max_bounces), torus=np.float32(scene.torus),
-                torus_major=np.float32(TORUS[1]), torus_minor=np.float32(TORUS[2]), **{f"cube{i}": c for i, c in enumerate(cubes)})
+                torus_major=np.float32(TORUS[1]), torus_minor=np.float32(TORUS[2]),
+                **{f"cube{i}": c for i, c in enumerate(cubes)})
 
 
 def _frame(scene: RoomScene, width: int, height: int, effects, uniforms) -> Frame:
