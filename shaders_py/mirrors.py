@@ -33,9 +33,8 @@ MARCH_STEPS = 96
 
 def wall_hit(origin, d, u):
     """The point ``(k, 3)`` where ``origin + t d`` (inside the room) leaves it."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = (sg.sign(d) * u.room_half - origin) / d
-    t = np.where(np.isfinite(t), t, NO_HIT)
+    parallel = d == 0
+    t = np.where(parallel, NO_HIT, (sg.sign(d) * u.room_half - origin) / np.where(parallel, 1.0, d))
     return origin + d * sg.min(sg.min(t[:, 0:1], t[:, 1:2]), t[:, 2:3])
 
 
@@ -70,7 +69,7 @@ def torus_normal(p, u):
 
 def torus_hit(origin, d, u):
     """The torus along ``origin + t d``, sphere-traced from t = 2e-3: ``(t (k, 1), index (k,))`` as :func:`object_hit`."""
-    t = np.full(origin.shape[:1] + (1,), 2e-3, np.float32)
+    t = np.zeros_like(origin[:, :1]) + np.float32(2e-3)
     for _ in range(MARCH_STEPS):
         t = sg.min(t + torus_distance(origin + d * t, u), 20.0)
     hit = (sg.abs(torus_distance(origin + d * t, u)) < 1e-3) & (t < 20.0)
@@ -81,22 +80,28 @@ def object_hit(origin, d, u):
     """Nearest object along ``origin + t d``: ``(t (k, 1), index (k,))``, t = NO_HIT and index -1 for none."""
     if u.torus > 0.5:
         if u.hidden[0] > 0.5:
-            return np.full(origin.shape[:1] + (1,), NO_HIT, np.float32), np.full(origin.shape[:1], -1)
+            return np.zeros_like(origin[:, :1]) + NO_HIT, np.zeros_like(origin[:, 0], dtype=np.int64) - 1
         return torus_hit(origin, d, u)
     return ball_hit(origin, d, u)
+
+
+def centre_of(index, u):
+    """The centre ``(k, 3)`` of ball ``index`` (the first for -1)."""
+    i = index[:, None]
+    return np.where(i == 2, u.centres[2], np.where(i == 1, u.centres[1], u.centres[0]))
 
 
 def object_normal(p, index, u):
     """The unit normal ``(k, 3)`` at ``p`` on object ``index``."""
     if u.torus > 0.5:
         return torus_normal(p, u)
-    return sg.normalize(p - u.centres[np.maximum(index, 0)])
+    return sg.normalize(p - centre_of(index, u))
 
 
 def ball_hit(origin, d, u):
     """Nearest ball along ``origin + t d``, t > 1e-4: ``(t (k, 1), index (k,))``, t = NO_HIT and index -1 for none."""
-    best = np.full(origin.shape[:1] + (1,), NO_HIT, np.float32)
-    index = np.full(origin.shape[:1], -1)
+    best = np.zeros_like(origin[:, :1]) + NO_HIT
+    index = np.zeros_like(origin[:, 0], dtype=np.int64) - 1
     for i in range(BALLS):
         if u.hidden[i] > 0.5:
             continue
@@ -136,7 +141,7 @@ def make_fragment(effects):
             colour = np.where(on_ball[:, None], wall_colour(wall_hit(p, r, u), u), colour)
             colour = np.where((live & (last >= 0))[:, None], np.float32(0.0), colour)   # bounces left unfollowed
         elif "mirror" in effects:
-            lookup = wall_hit(p, r, u) - u.centres[np.maximum(index, 0)] if "parallax" in effects else r
+            lookup = wall_hit(p, r, u) - centre_of(index, u) if "parallax" in effects else r
             for i, cube in enumerate((u.cube0, u.cube1, u.cube2)):
                 mine = index == i
                 if u.hidden[i] < 0.5:

@@ -104,7 +104,9 @@ def _uniforms(scene: RoomScene, eye, clip_from_world, hidden, cubes) -> dict:
 
 def _frame(scene: RoomScene, width: int, height: int, effects, uniforms) -> Frame:
     effects = sorted(effects)
-    program = sg.Program(vertex=fullscreen.vertex, fragment=shader.make_fragment(effects))
+    # eager: the traced loops (MARCH_STEPS sphere-tracing steps per bounce) unrolled into one fused
+    # kernel take numba minutes to compile, far longer than the frame they would speed up
+    program = sg.Program(vertex=fullscreen.vertex, fragment=shader.make_fragment(effects), compile=False)
     return Frame(width, height, uniforms,
                  [Pass("room", program, "mirrors", ("VERTEX_MIRRORS", "FRAGMENT_MIRRORS"), {"a_ndc": FULLSCREEN},
                        depth_test=False, effect_defines=tuple(f"EFFECT_{e.upper()}" for e in effects))])
