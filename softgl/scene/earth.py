@@ -22,7 +22,7 @@ from ..io import read_image
 from ..texture import formats, mipmaps, textures
 from . import mesh, procedural, transforms
 from .envmap_scene import FULLSCREEN
-from .frame import Frame, Pass, check_shaders, render_frame, with_shaders
+from .frame import Frame, Pass, check_effects, check_shaders, render_frame, with_shaders
 from .environments import starfield_cube
 
 DEFAULT_EFFECTS = ("day", "night", "specular", "clouds", "bump", "atmosphere")
@@ -69,10 +69,7 @@ class EarthScene:
 
     def validate(self) -> None:
         check_shaders(self.shaders)
-        unknown = sorted(set(self.effects) - set(shader.EFFECTS))
-        if unknown:
-            raise ValueError(f"effects: unknown effect {', '.join(unknown)}; "
-                             f"the earth scene has {', '.join(shader.EFFECTS)}")
+        check_effects("earth", self.effects, shader.EFFECTS)
         if "night" in self.effects and data.night_lights(self.night_lights) is None:
             raise data.MissingDataError(
                 "effect 'night' has no data: no city-lights image found. Install Debian's "

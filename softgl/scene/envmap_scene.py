@@ -10,7 +10,7 @@ import softgl as sg
 from shaders_py import envmap as shader
 
 from . import environments, mesh, transforms
-from .frame import Frame, Pass, check_shaders, render_frame, with_shaders
+from .frame import Frame, Pass, check_effects, check_shaders, render_frame, with_shaders
 
 TRILINEAR = sg.Sampler(min_filter=sg.LINEAR_MIPMAP_LINEAR, mag_filter=sg.LINEAR,
                        wrap_s=sg.CLAMP_TO_EDGE, wrap_t=sg.CLAMP_TO_EDGE, seamless=True)
@@ -21,8 +21,11 @@ FULLSCREEN = np.float32([[-1, -1], [3, -1], [-1, 3]])
 class EnvmapScene:
     """Options of the envmap scene (angles in degrees).
 
-    ``object`` is "sphere", "torus" or an OBJ file; ``environment`` is "procedural", an
-    equirect panorama, a cross image, or six comma-separated face files (+X,-X,+Y,-Y,+Z,-Z).
+    ``object`` is "sphere", "torus" or an OBJ file; ``environment`` is "procedural" (or
+    "sky"), a real panorama ("mars", "moon", "grossmugl": :mod:`softgl.scene.panoramas`),
+    an equirect panorama file, a cross image, or six comma-separated face files
+    (+X,-X,+Y,-Y,+Z,-Z). A named panorama that is not installed falls back to the
+    procedural sky, with a line in ``notes``.
     """
 
     width: int = 1024
@@ -44,16 +47,15 @@ class EnvmapScene:
     fov: float = 50.0
     shaders: str = "python"                  # "glsl": the GLSL twins; or a .glsl file in their layout
     stats: dict = field(default_factory=dict, repr=False)
+    notes: list = field(default_factory=list, repr=False)
+
+    def __post_init__(self):
+        self.environment = environments.installed_or_procedural(self.environment, self.notes)
 
     def validate(self) -> None:
         check_shaders(self.shaders)
-        unknown = sorted(set(self.effects) - set(shader.EFFECTS))
-        if unknown:
-            raise ValueError(f"effects: unknown effect {', '.join(unknown)}; "
-                             f"the envmap scene has {', '.join(shader.EFFECTS)}")
-        missing = environments.missing_files(self.environment)
-        if missing:
-            raise FileNotFoundError(f"{missing[0]}: no such image file (environment)")
+        check_effects("envmap", self.effects, shader.EFFECTS)
+        environments.check_source(self.environment)
         if self.object not in ("sphere", "torus") and not Path(self.object).is_file():
             raise FileNotFoundError(f"{self.object}: no such OBJ file (object)")
         if len(self.ior_rgb) != 3:
