@@ -10,7 +10,7 @@ Pixels off the ball are black and look nothing up.
 import numpy as np
 
 import softgl as sg
-from shaders_py.masked import texture_where
+from softgl.texture.masked import texture_where
 
 EFFECTS = ("reflect",)
 EYE_RAY = np.float32([0.0, 0.0, -1.0])

@@ -23,7 +23,7 @@ Each ball's map is looked up only at the fragments that see that ball.
 import numpy as np
 
 import softgl as sg
-from shaders_py.masked import texture_where
+from softgl.texture.masked import texture_where
 
 EFFECTS = ("room", "mirror", "parallax", "trace")
 BALLS = 3

@@ -12,7 +12,7 @@ once per colour channel with dispersion); the underwater scene is analytic.
 import numpy as np
 
 import softgl as sg
-from shaders_py.masked import texture_where
+from softgl.texture.masked import texture_where
 
 EFFECTS = ("window", "reflection", "fresnel", "dispersion")
 WATER_NORMAL = np.float32([0.0, -1.0, 0.0])
