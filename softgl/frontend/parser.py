@@ -392,16 +392,18 @@ class Parser:
                         break
                 return A.Decl(t.line, t.col, A.TypeSpec(t.line, t.col, "qualifier", quals), [])
         spec = self.type_spec(quals, layout)
+        return A.Decl(t.line, t.col, spec, [] if self.at(";") else self.declarators())
+
+    def declarators(self) -> list:
+        """``name[dims] = init, ...`` after a declaration's type."""
         decls = []
-        if self.at(";"):
-            return A.Decl(t.line, t.col, spec, decls)
         while True:
             n = self.ident()
             dims = self.array_dims()
             init = self.initializer() if self.accept("=") else None
             decls.append(A.Declarator(n.line, n.col, n.text, dims, init))
             if not self.accept(","):
-                return A.Decl(t.line, t.col, spec, decls)
+                return decls
 
     def initializer(self) -> A.Expr:
         t = self.tok
@@ -451,15 +453,7 @@ class Parser:
                         self.expect(",")
             body = None if self.accept(";") else self.block()
             return A.Function(t.line, t.col, spec, name.text, params, body)
-        decls = []
-        if not self.at(";"):
-            while True:
-                n = self.ident()
-                dims = self.array_dims()
-                init = self.initializer() if self.accept("=") else None
-                decls.append(A.Declarator(n.line, n.col, n.text, dims, init))
-                if not self.accept(","):
-                    break
+        decls = [] if self.at(";") else self.declarators()
         self.expect(";")
         return A.Decl(t.line, t.col, spec, decls)
 

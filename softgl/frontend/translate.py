@@ -742,14 +742,19 @@ class Translator:
         k = self.fold(e.index)
         return (int(k) if isinstance(k, (int, np.integer)) and not isinstance(k, bool) else None), code
 
-    def expr_Index(self, e):
-        code, t = self.expr(e.base)
+    def checked_index(self, e, t: GType):
+        """index_value() of ``e`` into a value of type ``t``, a constant one range-checked."""
         if not (t.dims or t.is_vector or t.is_matrix):
             self.error(f"'{t}' cannot be indexed", e)
         k, icode = self.index_value(e)
         size = t.dims[0] if t.dims else t.shape[0]
         if k is not None and size is not None and not 0 <= k < size:
             self.error(f"index {k} is out of range for '{t}' (size {size})", e.index)
+        return k, icode
+
+    def expr_Index(self, e):
+        code, t = self.expr(e.base)
+        k, icode = self.checked_index(e, t)
         et = t.element
         if k is None:
             if et.is_sampler:
@@ -972,12 +977,7 @@ class Translator:
             return var, path + [f"('s', {idx})"], vec(t.base, len(idx))
         if isinstance(e, A.Index):
             var, path, t = self.lvalue(e.base)
-            if not (t.dims or t.is_vector or t.is_matrix):
-                self.error(f"'{t}' cannot be indexed", e)
-            k, icode = self.index_value(e)
-            size = t.dims[0] if t.dims else t.shape[0]
-            if k is not None and size is not None and not 0 <= k < size:
-                self.error(f"index {k} is out of range for '{t}' (size {size})", e.index)
+            k, icode = self.checked_index(e, t)
             key = str(k) if k is not None else icode
             if k is None:
                 tmp = self.tmp()
