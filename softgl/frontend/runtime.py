@@ -134,6 +134,7 @@ def store(x, path, value, m=True):
             key = int(key[0])
         else:                             # one store per possible index, each under its mask
             size = len(x) if isinstance(x, list) else x.shape[1]
+            key = np.clip(key, 0, size - 1)   # out of range (undefined in GLSL): clamped, as reads are
             for k in range(size):
                 x = store(x, [("i", k)] + rest, value, land(m, key == k))
             return x
