@@ -41,6 +41,9 @@ _TEXTURE = {
     "textureOffset": ("textureOffset", False, True), "textureLodOffset": ("textureLodOffset", False, True),
     "textureGradOffset": ("textureGradOffset", False, True),
     "shadow2D": ("texture", False, False), "shadow2DProj": ("texture", True, False),
+    "texture1D": ("texture", False, False), "texture1DLod": ("textureLod", False, False),
+    "texture1DProj": ("texture", True, False), "shadow1D": ("texture", False, False),
+    "shadow1DProj": ("texture", True, False), "shadow1DLod": ("textureLod", False, False),
     "shadow2DLod": ("textureLod", False, False), "shadow2DProjLod": ("textureLod", True, False),
 }
 _DERIVATIVES = {"dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse", "dFdyCoarse",
@@ -1115,10 +1118,11 @@ class Translator:
         if not args or not args[0][1].is_sampler:
             self.error(f"{name}() needs a sampler as its first argument", e)
         st = args[0][1]
-        if st.name not in ("sampler2D", "samplerCube", "sampler2DShadow"):
+        wants = {"sampler2D": "vec2", "samplerCube": "vec3", "sampler2DShadow": "vec3",
+                 "sampler1D": "float", "sampler1DShadow": "vec3"}.get(st.name)
+        if wants is None:
             self.unsupported(f"texture lookups on {st.name}", e)
         types = [t for _, t in args]
-        wants = {"sampler2D": "vec2", "samplerCube": "vec3", "sampler2DShadow": "vec3"}[st.name]
         if name in ("texture", "textureLod", "textureGrad") and len(types) > 1 and str(types[1]) != wants:
             self.error(f"{name}({st.name}, ...) takes a {wants} coordinate, got '{types[1]}'", e.args[1])
         sig = self.overload(e, BUILTINS[name], types, repr)
@@ -1129,7 +1133,16 @@ class Translator:
             return f"_rt.texture_levels({codes[0]})", sig.ret
         lookup, projective, offset = _TEXTURE[name]
         coords, extra, keywords = codes[1], codes[2:], ""
-        if st.name == "sampler2DShadow":     # depth comparison (§8.9.2); shadow2D* give a vec4
+        if st.name.startswith("sampler1D"):     # a 1D texture is 2D one texel high: (s, 0.5)
+            half = self.constant(np.float32([[0.5]]))
+            n = sig.params[1].size
+            if projective:
+                q = f"{coords}[:, {n - 1}:{n}]"
+                coords = f"({coords} / {q})"
+            s_, ref = (coords, None) if n == 1 else (f"{coords}[:, 0:1]", f"{coords}[:, 2:3]")
+            coords = f"_rt.vector(np.float32, {2 if ref is None else 3}, {s_}, {half}{', ' + ref if ref else ''})"
+            projective = False
+        if st.name.endswith("Shadow"):     # depth comparison (§8.9.2); shadow*D* give a vec4
             if projective:
                 coords = f"({coords}[:, 0:3] / {coords}[:, 3:4])"
             level = "lod" if lookup == "textureLod" else "bias"

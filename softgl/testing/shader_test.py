@@ -21,7 +21,7 @@ from .. import raster
 from ..frontend.errors import GLSLError
 from ..frontend.program import GLSLProgram, sampler_names, uniform_type
 from ..frontend.translate import Unsupported
-from ..texture import Sampler, Texture2D, sampler2D, sampler2DShadow
+from ..texture import Sampler, Texture2D, sampler1D, sampler1DShadow, sampler2D, sampler2DShadow
 
 WINDOW = 250
 TOLERANCE = 3.0 / 256.0
@@ -31,6 +31,10 @@ void main() { gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
               gl_FrontColor = gl_Color; gl_TexCoord[0] = gl_MultiTexCoord0; }
 """
 _FIXED_FRAGMENT = "#version 110\nvoid main() { gl_FragColor = gl_Color; }\n"
+
+
+_SAMPLERS = {"sampler1D": sampler1D, "sampler2D": sampler2D, "sampler1DShadow": sampler1DShadow,
+             "sampler2DShadow": sampler2DShadow}
 
 
 class Skip(Exception):
@@ -164,15 +168,18 @@ class Runner:
                 unit = int(np.asarray(self.uniforms.get(key, 0)).reshape(-1)[0])
                 if unit not in self.textures:
                     raise Skip(f"sampler '{key}' reads texture unit {unit}, which has no texture")
-                out[key] = self.sampler(unit)
+                out[key] = self.sampler(unit, uniform_type(types, key).name)
         return out
 
-    def sampler(self, unit):
+    def sampler(self, unit, glsl_type):
         tex, state = self.textures[unit]
         state = dict(state, **self.params.get(unit, {}))
-        if unit in self.depth:
-            return sampler2DShadow(tex, Sampler(**state), **self.depth[unit])
-        return sampler2D(tex, Sampler(**state))
+        kind = _SAMPLERS.get(glsl_type)
+        if kind is None:
+            raise Skip(f"{glsl_type} uniforms")
+        if glsl_type.endswith("Shadow") != (unit in self.depth):
+            raise Skip(f"{glsl_type} reading a {'depth' if unit in self.depth else 'colour'} texture")
+        return kind(tex, Sampler(**state), **self.depth.get(unit, {}))
 
     def draw(self, attributes: dict, tris):
         prog = self.program.program(compile="auto" if self.compile else False)
@@ -346,6 +353,11 @@ class Runner:
                 min_filter="nearest", mag_filter="nearest", wrap_s="clamp_to_edge",
                 wrap_t="clamp_to_edge"))
             self.depth[unit] = {"compare_func": "greater"}
+        elif m(r"texture shadow1D (\d+) \(", cmd):        # a 1D depth ramp, as shadow2D's
+            unit, w = (int(x) for x in _floats(cmd[len("texture shadow1D"):])[:2])
+            self.textures[unit] = (Texture2D(np.float32(np.arange(w) / (w - 1))[None, :, None]), dict(
+                min_filter="nearest", mag_filter="nearest", wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
+            self.depth[unit] = {"compare_func": "greater"}
         elif m(r"texture miptree (\d+)", cmd):
             # piglit's miptree: 8x8 with levels 0-3 solid red, green, blue, white
             levels = [np.tile(np.uint8(c), (8 >> d, 8 >> d, 1)) for d, c in
@@ -367,7 +379,7 @@ class Runner:
             self.textures[unit] = (Texture2D(np.round(img * 255).astype(np.uint8)),
                                    dict(min_filter="nearest", mag_filter="nearest",
                                         wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
-        elif m(r"texparameter 2D ", cmd):
+        elif m(r"texparameter (1D|2D) ", cmd):
             words = cmd.split()
             unit = max(self.textures) if self.textures else 0
             if words[2] in ("compare_func", "depth_mode") and unit in self.depth:

@@ -57,3 +57,15 @@ class samplerCube(_BoundSampler):  # noqa: N801
     """A TextureCube with its Sampler, as a GLSL ``samplerCube`` uniform."""
 
     texture_type = TextureCube
+
+
+class sampler1D(sampler2D):  # noqa: N801  (GLSL's name)
+    """A 1D texture with its Sampler, as a GLSL ``sampler1D`` uniform: a Texture2D one texel
+    high. A lookup at s is the 2D lookup at (s, 0.5): with t constant, the t weights select
+    the one row and the LOD's scale factor has no t term, which is GL's 1D filtering
+    (GL 4.6 §8.14.1 with v = 0, §8.14.2 with only i, alpha)."""
+
+    def __init__(self, texture, sampler: Sampler | None = None):
+        if isinstance(texture, Texture2D) and texture.sizes[0][1] != 1:
+            raise ValueError(f"texture: a 1D texture is one texel high, got height {texture.sizes[0][1]}")
+        super().__init__(texture, sampler)

@@ -63,3 +63,13 @@ def depth_mode_vec4(s: sampler2DShadow, r) -> np.ndarray:
     parts = {"luminance": (r, r, r, one), "intensity": (r, r, r, r), "alpha": (zero, zero, zero, r),
              "red": (r, zero, zero, one)}[s.depth_mode]
     return np.concatenate(parts, axis=-1)
+
+
+class sampler1DShadow(sampler2DShadow):  # noqa: N801  (GLSL's name)
+    """A 1D depth texture (a Texture2D one texel high) with its compare state, as a GLSL
+    ``sampler1DShadow``; look up (s, 0.5, reference), as softgl.texture.sampler1D does."""
+
+    def __init__(self, texture, sampler=None, compare_func="lequal", depth_mode="luminance"):
+        if texture.sizes[0][1] != 1:
+            raise ValueError(f"texture: a 1D texture is one texel high, got height {texture.sizes[0][1]}")
+        super().__init__(texture, sampler, compare_func, depth_mode)

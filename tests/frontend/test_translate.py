@@ -109,3 +109,17 @@ def test_texture_functions_with_offsets_projection_and_levels():
     assert out[1, 2, 0] == direct[0, 0]                     # pixel (2, 1): uv = (5/16, 3/16)
     assert out[1, 2, 1] == img[1, 2, 0]
     assert (out[..., 2] == img[4, 3, 0]).all() and (out[..., 3] == 4).all()
+
+
+def test_1d_and_shadow_samplers_from_glsl():
+    import softgl as sg
+    ramp = sg.Texture2D(np.float32([[0.0, 1 / 3, 2 / 3, 1.0]])[..., None])
+    nearest = sg.Sampler(min_filter=sg.NEAREST, mag_filter=sg.NEAREST)
+    body = ("  float d = texture1D(t, uv.x).r;\n"
+            "  float c = shadow2D(s, vec3(uv, 0.5)).r;\n"
+            "  color = vec4(d, c, texture(s, vec3(uv, 0.5)), 1.0);")
+    out = shade(fragment(body, "uniform sampler1D t;\nuniform sampler2DShadow s;"),
+                {"t": sg.sampler1D(ramp, nearest),
+                 "s": sg.sampler2DShadow(sg.Texture2D(np.tile(ramp.level(0), (4, 1, 1))), nearest, "less")})
+    assert out[0, :, 0].tolist() == pytest.approx([0, 1 / 3, 2 / 3, 1])
+    assert out[0, :, 1].tolist() == [0, 0, 1, 1] == out[0, :, 2].tolist()      # 0.5 < depth

@@ -32,3 +32,14 @@ def test_bad_state_is_named():
         sg.sampler2DShadow(RAMP, sg.Sampler(min_filter=sg.LINEAR, mag_filter=sg.LINEAR))
     with pytest.raises(ValueError, match=r"P: expected shape \(\.\.\., 3\)"):
         sg.texture_shadow(sg.sampler2DShadow(RAMP, NEAREST), np.float32([[0.5, 0.5]]))
+
+
+def test_one_dimensional_samplers_are_one_texel_high():
+    s = sg.sampler1D(RAMP, NEAREST)
+    out = sg.texture(s, np.stack([CENTRES, np.full(4, 0.5)], axis=1).astype(np.float32))
+    assert out[:, 0].tolist() == pytest.approx([0, 1 / 3, 2 / 3, 1])
+    d = sg.sampler1DShadow(RAMP, NEAREST, compare_func="gequal")
+    P = np.stack([CENTRES, np.full(4, 0.5), np.full(4, 0.5)], axis=1).astype(np.float32)
+    assert sg.texture_shadow(d, P).ravel().tolist() == [1, 1, 0, 0]
+    with pytest.raises(ValueError, match="one texel high"):
+        sg.sampler1D(sg.Texture2D(np.zeros((2, 4, 1), np.float32)), NEAREST)
