@@ -8,6 +8,7 @@ invocations at once, and hand back ``gl_Position`` and the varyings, or the colo
 from __future__ import annotations
 
 import re
+import traceback
 from dataclasses import dataclass, field
 from types import SimpleNamespace
 
@@ -18,6 +19,7 @@ from . import builtin_variables as BV
 from .errors import GLSLError
 from .parser import parse
 from .preprocess import preprocess
+from ..glsl import _trace
 from ..glsl._trace import Traced
 from .runtime import convert, store, vector
 from .translate import Translator
@@ -39,6 +41,16 @@ class Stage:
     version: int
     types: dict = field(default_factory=dict)
 
+    def run(self, G) -> None:
+        """``main`` over the invocations in ``G``; a feature the compiler's tracer cannot
+        express is reported with the GLSL line it comes from."""
+        try:
+            self.main(G, True)
+        except _trace.Unsupported as exc:
+            line = _glsl_line(exc, self)
+            raise _trace.Unsupported(f"{exc.operation} ({self.kind} shader line {line})" if line
+                                     else exc.operation) from None
+
     def uniforms(self) -> dict:
         return {n: v.type for n, v in self.variables.items() if v.storage == "uniform"}
 
@@ -47,6 +59,16 @@ class Stage:
 
     def outputs(self) -> dict:
         return {n: v for n, v in self.variables.items() if v.storage == "out"}
+
+
+def _glsl_line(exc, stage: Stage) -> int | None:
+    """The GLSL line of the innermost translated frame of ``exc`` (its ``# line N`` mark)."""
+    lines, found = stage.python.splitlines(), None
+    for frame, lineno in traceback.walk_tb(exc.__traceback__):
+        if frame.f_code.co_filename == f"<glsl {stage.kind} shader>" and 0 < lineno <= len(lines):
+            m = re.search(r"# line (\d+)$", lines[lineno - 1])
+            found = int(m.group(1)) if m else found
+    return found
 
 
 def compile_stage(source, kind: str) -> Stage:
@@ -286,7 +308,7 @@ class GLSLProgram:
                     G.gl_InstanceID = np.zeros((1, 1), np.int32)
         with np.errstate(all="ignore"):
             st.init(G)
-            st.main(G, True)
+            st.run(G)
         position = getattr(G, "gl_Position", np.zeros((1, 4), np.float32))   # unwritten: undefined
         out = {"gl_Position": np.broadcast_to(position, (n, 4)).astype(np.float64)}
         wanted = {src for src, _, _ in self.varyings.values()}
@@ -353,7 +375,7 @@ class GLSLProgram:
         G.gl_FrontFacing = f.gl_FrontFacing[..., None] if traced else np.asarray(f.gl_FrontFacing).reshape(n, 1)
         with np.errstate(all="ignore"):
             st.init(G)
-            st.main(G, True)
+            st.run(G)
         if st.discards and G._discard is not False:
             f.discard(np.broadcast_to(np.asarray(G._discard), (n,)).copy())
         return self._colour(G, n)

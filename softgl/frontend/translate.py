@@ -110,6 +110,7 @@ class Translator:
         self.globals: dict[str, Variable] = {}      # declared interface and global variables
         self.builtins_used: set[str] = set()
         self.init_lines: list[str] = []
+        self.glsl_line = 0                             # the statement being translated
         self.discards = False
         from . import runtime
         self.namespace["_rt"] = runtime
@@ -117,7 +118,9 @@ class Translator:
 
     # ----- output -----
     def emit(self, line: str):
-        self.lines.append("    " * self.depth + line)
+        """One line of Python, marked with the GLSL line it comes from (``# line N``)."""
+        mark = f"  # line {self.glsl_line}" if self.glsl_line else ""
+        self.lines.append("    " * self.depth + line + mark)
 
     @contextlib.contextmanager
     def indented(self):
@@ -270,6 +273,7 @@ class Translator:
         return var
 
     def external(self, d):
+        self.glsl_line = d.line
         if isinstance(d, A.Function):
             return self.function(d)
         if isinstance(d, A.InterfaceBlock):
@@ -473,6 +477,7 @@ class Translator:
             self.mask, self.mask_scope = saved
 
     def stmt(self, s):
+        self.glsl_line = s.line
         if isinstance(s, A.Block):
             self.scopes.push()
             self.block(s.body)

@@ -38,6 +38,6 @@ def test_compiled_equals_eager(name):
 
 def test_a_per_fragment_loop_falls_back_to_eager_with_a_warning():
     src = fragment("  float s = 0.0;\n  for (float x = 0.0; x < uv.x; x += 0.25) s += 0.25;\n  color = vec4(s);")
-    with pytest.warns(CompileFallbackWarning, match="a loop whose trip count depends on the fragment"):
+    with pytest.warns(CompileFallbackWarning, match=r"a loop whose trip count depends on the fragment \(fragment shader line 7\)"):
         out = shade(src, size=4, compile="auto")
     assert np.allclose(out[0, :, 0], [0.25, 0.5, 0.75, 1.0])
