@@ -1,4 +1,4 @@
-"""Accuracy vs time of every texture filter mode and precision knob (issue 6).
+"""Accuracy vs time of every texture filter mode and precision knob.
 
 Thin wrapper over ``softgl.bench.filters`` (same as ``softgl bench filters``), for
 people running from a checkout: ``python benchmarks/bench_filters.py -o DIR [--quick]

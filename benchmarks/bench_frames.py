@@ -1,4 +1,4 @@
-"""Frames per second of an Earth sequence: one process, a local Dask cluster, Dask threads (issue 20).
+"""Frames per second of an Earth sequence: one process, a local Dask cluster, Dask threads.
 
     python benchmarks/bench_frames.py [--frames 64] [--size 512]
 

@@ -1,4 +1,4 @@
-"""Frame time of the earth and envmap scenes per effect and stage, with llvmpipe ratios (issue 6).
+"""Frame time of the earth and envmap scenes per effect and stage, with llvmpipe ratios.
 
 Thin wrapper over ``softgl.bench.scenes`` (same as ``softgl bench scenes``):
 ``python benchmarks/bench_scenes.py -o DIR [--quick] [--sizes 512,1024]``.

@@ -1,4 +1,4 @@
-"""softgl's benchmarks: what accuracy costs in time (issue 6).
+"""softgl's benchmarks: what accuracy costs in time.
 
 ``softgl bench filters -o DIR``: every filter mode and precision knob against a float64
 ground truth (:mod:`.filters`); ``softgl bench scenes -o DIR``: frame time of the earth

@@ -1,4 +1,4 @@
-"""Timing method of every softgl benchmark (issue 6).
+"""Timing method of every softgl benchmark.
 
 The machine is small (2 cores) and noisy, so:
 

@@ -1,4 +1,4 @@
-"""dEQP-style texture lookup verifier (issue 3, item 8): is a result within what GL allows?
+"""dEQP-style texture lookup verifier: is a result within what GL allows?
 
 ``verify(s, P, result, lod=... | dPdx=..., dPdy=...)`` takes a bound ``sampler2D`` or
 ``samplerCube``, the lookup coordinates and a ``result`` (..., 4) produced by any

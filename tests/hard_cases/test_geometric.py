@@ -24,7 +24,7 @@ def test_normalize_zero_matches_llvmpipe(gl):
 
 def test_normalize_denormal_vector_keeps_its_direction():
     """A non-zero vector has a direction however small: where dot(x, x) underflows,
-    softgl.glsl.geometric.normalize divides by the largest |component| first (issue 15)."""
+    softgl.glsl.geometric.normalize divides by the largest |component| first."""
     v = np.array([[1e-40, 0, 0], [1e-40, 1e-40, 0], [-1e-45, 0, 0]], F32)
     h = np.float32(1) / np.sqrt(np.float32(2))
     assert_bits_equal(sg.normalize(v), np.array([[1, 0, 0], [h, h, 0], [-1, 0, 0]], F32))
