@@ -344,37 +344,32 @@ def texture(m, lanes, function, sampler, coords, extra=(), offset=None, bias=Non
     arrays first, then sample the active invocations alone (as ``texture()`` would there).
     """
     fn = getattr(_lookup, function)
-    fixed = {k: v for k, v in (("offset", offset),) if v is not None}
     if function.startswith("texelFetch"):       # the level is one int for the whole call
         levels = np.unique(np.asarray(extra[0]))
         if _traced(extra[0]) or levels.size != 1:
             raise Unsupported("texelFetch with a level that differs per invocation")
         extra = (int(levels[0]),)
-        if _traced(m, coords):
-            return fn(sampler, coords, *extra, **fixed)
-    if _traced(m, coords, bias, *extra):
-        if bias is not None:
-            fixed["bias"] = bias
-        if m is True or function != "texture" or fixed:
-            return fn(sampler, coords, *extra, **fixed)
-        return texture_where(sampler, coords, m[..., 0])
-    coords = _broadcast(coords, lanes)
-    extra = [e if isinstance(e, int) else _broadcast(e, lanes) for e in extra]
-    bias = None if bias is None else _broadcast(bias, lanes)
+    traced = _traced(m, coords, bias, *extra)
+    if not traced:
+        coords = _broadcast(coords, lanes)
+        extra = [e if isinstance(e, int) else _broadcast(e, lanes) for e in extra]
+        bias = None if bias is None else _broadcast(bias, lanes)
+    fixed = {k: v for k, v in (("offset", offset), ("bias", bias)) if v is not None}
+    implicit = function in ("texture", "textureOffset") and (traced or _glsl.in_fragment_stage())
     if m is True:
-        return fn(sampler, coords, *extra, **fixed, **({} if bias is None else {"bias": bias}))
+        return fn(sampler, coords, *extra, **fixed)
+    if m is False:
+        return fn(sampler, coords, *extra, **fixed) if traced else np.zeros((lanes, 4), np.float32)
+    if implicit and function == "texture" and not fixed:
+        return texture_where(sampler, coords, m[..., 0] if traced else _broadcast(m, lanes))
+    if traced or implicit:              # an implicit LOD needs the whole quads: all, then merge
+        full = fn(sampler, coords, *extra, **fixed)
+        return full if traced else merge(m, full, np.zeros((lanes, 4), np.float32))
     out = np.zeros((lanes, 4), np.float32)
-    idx = np.flatnonzero(_broadcast(m, lanes)) if m is not False else np.zeros(0, int)
-    if idx.size == 0:
-        return out
-    if function in ("texture", "textureOffset") and _glsl.in_fragment_stage():
-        if function == "texture" and bias is None:
-            return texture_where(sampler, coords, _broadcast(m, lanes))
-        full = fn(sampler, coords, **fixed, **({} if bias is None else {"bias": bias}))
-        return merge(m, full, out)             # an implicit LOD needs the whole quads
-    if bias is not None:
-        fixed["bias"] = bias[idx]
-    out[idx] = fn(sampler, coords[idx], *[e if isinstance(e, int) else e[idx] for e in extra], **fixed)
+    idx = np.flatnonzero(_broadcast(m, lanes))
+    if idx.size:
+        at = {k: (v[idx] if k == "bias" else v) for k, v in fixed.items()}
+        out[idx] = fn(sampler, coords[idx], *[e if isinstance(e, int) else e[idx] for e in extra], **at)
     return out
 
 

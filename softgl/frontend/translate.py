@@ -163,11 +163,9 @@ class Translator:
             if var is None and node.name in BV.CONSTANTS:
                 return BV.CONSTANTS[node.name]
             return var.const if var is not None else None
-        if isinstance(node, A.Length):
-            t = self.expr(node.base)[1] if not isinstance(node.base, A.Ident) or self.scopes.lookup(node.base.name) else None
-            if t is not None:
-                return t.dims[0] if t.dims else t.shape[0]
-            return None
+        if isinstance(node, A.Length) and isinstance(node.base, A.Ident):
+            var = self.scopes.lookup(node.base.name)      # folding emits no code
+            return self.length_of(var.type, node) if var is not None else None
         if isinstance(node, A.Unary) and node.op in "-+!~":
             v = self.fold(node.operand)
             if v is None:
@@ -774,15 +772,18 @@ class Translator:
             return f"{code}[:, {k}:{k + 1}]", et
         return f"{code}[:, {k}]", et
 
+    def length_of(self, t: GType, node) -> int:
+        """``.length()`` of a value of type ``t`` (§5.7): an array's size, a vector's
+        components, a matrix's columns."""
+        if t.dims:
+            return t.dims[0]
+        if t.is_vector or t.is_matrix:
+            return t.shape[0]
+        self.error(f"'.length()' needs an array, vector or matrix, got '{t}'", node)
+
     def expr_Length(self, e):
         _, t = self.expr(e.base)
-        if t.dims:
-            n = t.dims[0]
-        elif t.is_vector or t.is_matrix:
-            n = t.shape[0]
-        else:
-            self.error(f"'.length()' needs an array, vector or matrix, got '{t}'", e)
-        return self.constant(np.array([[n]], np.int32)), INT
+        return self.constant(np.array([[self.length_of(t, e)]], np.int32)), INT
 
     # ----- operators -----
     def common_base(self, a, at, b, bt, node, op):
