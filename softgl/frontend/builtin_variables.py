@@ -61,9 +61,6 @@ COMPAT_VARYINGS = {"gl_Color": "gl_FrontColor", "gl_SecondaryColor": "gl_FrontSe
                    "gl_TexCoord": "gl_TexCoord", "gl_FogFragCoord": "gl_FogFragCoord",
                    "gl_ClipDistance": "gl_ClipDistance"}
 
-#: Built-ins of the fragment stage that come from the rasterizer, not from varyings.
-RASTER_INPUTS = ("gl_FragCoord", "gl_FrontFacing", "gl_PointCoord")
-
 
 def stage_variables(stage: str) -> dict:
     return dict(UNIFORMS, **(VERTEX if stage == "vertex" else FRAGMENT))

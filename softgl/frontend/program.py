@@ -211,6 +211,19 @@ def _attribute(t: GType, a, n: int, name: str):
     return convert(a.reshape((n,) + t.value_shape), t.dtype)
 
 
+def _stage_globals(stage: Stage, n: int, uniforms) -> SimpleNamespace:
+    """A stage's globals: outputs and other globals zero, uniforms from ``uniforms``."""
+    G = SimpleNamespace(_n=n, _discard=False)
+    for name, var in stage.variables.items():
+        if var.storage != "uniform":
+            setattr(G, name, _zero(var.type))
+    for name in stage.builtins_used:
+        if name not in BV.UNIFORMS:
+            setattr(G, name, _zero(stage.types[name]))
+    _set_uniforms(G, stage, uniforms)
+    return G
+
+
 def _output_name(name: str) -> str:
     return _COMPAT_PREFIX + name[3:] if name.startswith("gl_") else name
 
@@ -229,11 +242,9 @@ class GLSLProgram:
         per program, so a value given in either stage's declaration holds in both."""
         out = {}
         for stage in (self.vertex, self.fragment):
-            G = SimpleNamespace(_n=1, _discard=False, _given=set())
-            for name, var in stage.variables.items():
-                setattr(G, name, _zero(var.type))
-            _set_uniforms(G, stage, {})
-            stage.init(G)
+            G = _stage_globals(stage, 1, {})
+            with np.errstate(all="ignore"):
+                stage.init(G)
             out.update({n: getattr(G, n) for n, v in stage.variables.items()
                         if v.storage == "uniform" and v.has_initializer})
         return out
@@ -269,14 +280,9 @@ class GLSLProgram:
 
     # ----- running -----
     def _globals(self, stage: Stage, n: int, uniforms):
-        G = SimpleNamespace(_n=n, _discard=False)
-        for name, var in stage.variables.items():
-            if var.storage != "uniform":
-                setattr(G, name, _zero(var.type))
-        for name in stage.builtins_used:
-            if name not in BV.UNIFORMS:
-                setattr(G, name, _zero(stage.types[name]))
-        _set_uniforms(G, stage, uniforms)
+        """The stage's globals for n invocations, uniforms from the draw or else from the
+        program's initializers."""
+        G = _stage_globals(stage, n, uniforms)
         for name, value in self.uniform_defaults.items():
             if name not in G._given and name in stage.variables:
                 setattr(G, name, value)

@@ -153,7 +153,3 @@ def converts(src: GType, dst: GType, version: int) -> bool:
         return False
     return dst.base in _IMPLICIT.get(src.base, ())
 
-
-def conversion_rank(src: GType, dst: GType) -> int:
-    """0 for an exact match, 1 for a conversion (lower is better, §6.1)."""
-    return 0 if src == dst else 1
