@@ -72,7 +72,7 @@ def parse_file(text: str) -> ShaderTest:
             t.vertex.append(body)
         elif section == "fragment shader":
             t.fragment.append(body)
-        elif section in ("vertex shader passthrough",):
+        elif section == "vertex shader passthrough":
             t.passthrough = True
         elif section is not None and section not in ("require", "vertex data", "test", "comment"):
             raise Skip(f"section [{section}]")
@@ -83,7 +83,7 @@ def parse_file(text: str) -> ShaderTest:
             section, buf = m.group(1).strip(), []
             continue
         buf.append(line)
-        stripped = line.split("#", 1)[0].strip() if section != "vertex shader" and section != "fragment shader" else ""
+        stripped = "" if section in ("vertex shader", "fragment shader") else line.split("#", 1)[0].strip()
         if section == "require" and stripped:
             t.require.append(stripped)
         elif section == "vertex data" and stripped:
@@ -132,8 +132,6 @@ class Runner:
             m = re.match(r"SIZE\s+(\d+)\s+(\d+)", r)
             if m:
                 self.size = (int(m.group(1)), int(m.group(2)))
-            if r.startswith("GL_MAX") or r.startswith("INT ") or "CORE" in r.split():
-                pass
         self.fb = raster.Framebuffer(*self.size)
         self.tolerance = np.full(4, TOLERANCE)
         self.uniforms: dict = {}
@@ -409,8 +407,7 @@ class Runner:
     def command_probe(self, line, cmd):
         W, H = self.size
         v = _floats(cmd)
-        rgba = "rgba" in cmd.split()[1] or "rgba" in cmd.split()[2:3] or " rgba " in cmd + " "
-        n = 4 if rgba else 3
+        n = 4 if "rgba" in cmd.split() else 3
         if cmd.startswith("probe all"):
             self.probe(0, 0, W, H, v[:n], line)
         elif "rect" in cmd:
