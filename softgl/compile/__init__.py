@@ -3,7 +3,7 @@
 See compiler.py for the pipeline (trace -> SSA graph -> generated source in a disk cache
 -> numba ``cache=True``), codegen.py for the kernel's shape, and sym.py for what traces.
 """
-from ..glsl._trace import Unsupported
+from ..glsl.trace import Unsupported
 from . import builtins as _builtins  # noqa: F401  registers the symbolic builtins
 from .compiler import CompileFallbackWarning, FragmentCompiler, cache_dir
 

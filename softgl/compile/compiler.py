@@ -32,8 +32,7 @@ import numba
 import numpy as np
 
 from ..caches import cache_root
-from ..glsl import _trace
-from ..glsl._trace import Unsupported, traceable
+from ..glsl.trace import Unsupported, traceable, tracing
 from ..glsl.derivatives import check_precision, derivative_precision
 from . import codegen, lookups, runtime
 from .sym import B, F4, F8, Graph, Sym
@@ -179,7 +178,7 @@ class FragmentCompiler:
     def trace(self, smooth_layout, flat_layout, uniforms):
         g = Graph()
         f = _TracedFragments(g, smooth_layout, flat_layout)
-        with _trace.tracing(), derivative_precision(self.derivatives), np.errstate(all="ignore"):
+        with tracing(), derivative_precision(self.derivatives), np.errstate(all="ignore"):
             out = self.fragment(f, uniforms)
         if not isinstance(out, Sym):
             raise Unsupported("a fragment shader whose colour does not depend on the fragment")

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..glsl._trace import Traced, Unsupported
+from ..glsl.trace import Traced, Unsupported
 
 F4, F8, B = "f4", "f8", "b"
 _NP = {F4: np.dtype(np.float32), F8: np.dtype(np.float64), B: np.dtype(bool)}
@@ -178,20 +178,27 @@ class Sym(Traced):
         dt = code_of(dtype)
         return Sym(self.g, _map(lambda i: self.g.cast(i, dt), self.ids), dt)
 
-    def _reduce(self, op, axis):
+    def _reduce(self, op, axis, keepdims):
         if self.ids.ndim != 1 or axis not in (1, -1):
             raise Unsupported(f".{op}(axis={axis}) other than over the component axis")
         ids = [self.g.cast(int(i), B) for i in self.ids]
         acc = ids[0]
         for i in ids[1:]:
             acc = self.g.add("and" if op == "all" else "or", (acc, i), B)
-        return Sym(self.g, np.asarray(acc, object).reshape(()), B)
+        return Sym(self.g, np.asarray(acc, object).reshape((1,) if keepdims else ()), B)
 
-    def all(self, axis=None):
-        return self._reduce("all", axis)
+    def all(self, axis=None, keepdims=False):
+        return self._reduce("all", axis, keepdims)
 
-    def any(self, axis=None):
-        return self._reduce("any", axis)
+    def any(self, axis=None, keepdims=False):
+        return self._reduce("any", axis, keepdims)
+
+    def view(self, *args, **kwargs):
+        raise Unsupported(".view() of a per-fragment value (a bit cast)")
+
+    def quad_difference(self, axis: str, precision: str):
+        """dFdx / dFdy of this value at ``precision``: a node "dfdx_fine", "dfdy_coarse", ..."""
+        return elementwise(self.g, f"dfd{axis}_{precision}", (self,), dt=F4)
 
     # ----- operators -----
     def __add__(self, o): return elementwise(self.g, "add", (self, o))
@@ -347,16 +354,12 @@ def elementwise(g: Graph, op: str, xs, dt: str | None = None, out_dt: str | None
 _BOOL_OPS = ("and", "or", "xor", "not", "select", "eq", "ne", "lt", "le", "gt", "ge")
 
 
-def _gpow(x, y):
-    return np.where(x < 0, np.float32(np.nan), np.power(x, y)).astype(np.float32)[()]
-
-
 _NUMPY = {"add": np.add, "sub": np.subtract, "mul": np.multiply, "div": np.true_divide,
           "neg": np.negative, "abs": np.abs, "sqrt": np.sqrt, "exp": np.exp, "exp2": np.exp2,
           "log": np.log, "log2": np.log2, "sin": np.sin, "cos": np.cos, "tan": np.tan,
           "asin": np.arcsin, "acos": np.arccos, "atan": np.arctan, "atan2": np.arctan2,
           "floor": np.floor, "ceil": np.ceil, "sign": np.sign, "min": np.minimum, "max": np.maximum,
-          "npow": np.power, "gpow": _gpow, "lt": np.less, "le": np.less_equal, "gt": np.greater,
+          "npow": np.power, "lt": np.less, "le": np.less_equal, "gt": np.greater,
           "ge": np.greater_equal, "eq": np.equal, "ne": np.not_equal, "and": np.logical_and,
           "or": np.logical_or, "xor": np.logical_xor, "not": np.logical_not, "trunc": np.trunc,
           "rint": np.rint, "sinh": np.sinh, "cosh": np.cosh, "tanh": np.tanh, "asinh": np.arcsinh,
@@ -447,6 +450,11 @@ _UFUNCS = {
     "log": _unary("log"), "log2": _unary("log2"), "sin": _unary("sin"), "cos": _unary("cos"),
     "tan": _unary("tan"), "arcsin": _unary("asin"), "arccos": _unary("acos"), "arctan": _unary("atan"),
     "floor": _unary("floor"), "ceil": _unary("ceil"), "sign": _unary("sign"),
+    "trunc": _unary("trunc"), "rint": _unary("rint"), "sinh": _unary("sinh"), "cosh": _unary("cosh"),
+    "tanh": _unary("tanh"), "arcsinh": _unary("asinh"), "arccosh": _unary("acosh"),
+    "arctanh": _unary("atanh"),
+    "isnan": lambda g, x: compare(g, "ne", x, x),
+    "isinf": lambda g, x: compare(g, "eq", elementwise(g, "abs", (x,)), float("inf")),
     "minimum": _binary("min"), "maximum": _binary("max"), "arctan2": _binary("atan2"),
     "power": lambda g, a, b: elementwise(g, "npow", (a, b)),
     "square": lambda g, a: elementwise(g, "mul", (a, a)),
@@ -486,7 +494,7 @@ def _concatenate(arrays, axis=0, **kw):
     dt = result_dtype(*arrays)
     parts = []
     for a in arrays:
-        n = a.vshape[0] if isinstance(a, Sym) else np.shape(a)[-1]
+        n = a.vshape[0] if isinstance(a, Sym) else 1 if _weak(a) else np.shape(a)[-1]
         parts.extend(lift(g, a, (n,), dt).tolist())
     return Sym(g, np.asarray(parts + [None], object)[:-1], dt)
 
@@ -506,19 +514,19 @@ def _ones_like(a, dtype=None, **kw):  # noqa: F811
     return _full_like(a, 1.0 if (dtype is None and a.dt != B) or (dtype is not None and code_of(dtype) != B) else True, dtype, **kw)
 
 
-def _method(name):
-    def f(a, axis=None, **kw):
-        if kw:
-            raise Unsupported(f"np.{name} with {sorted(kw)}")
-        return getattr(a, name)(axis=axis)
-    return f
-
-
 def _clip(a, lo, hi, **kw):
     g = _sym_graph(a, lo, hi)
     return elementwise(g, "min", (elementwise(g, "max", (a, lo)), hi))
 
 
+def _reduction(name):
+    def f(a, axis=None, keepdims=False, **kw):
+        if kw:
+            raise Unsupported(f"np.{name} with {sorted(kw)}")
+        return getattr(a, name)(axis=axis, keepdims=keepdims)
+    return f
+
+
 _FUNCTIONS = {"where": _where, "stack": _stack, "concatenate": _concatenate, "full_like": _full_like,
-              "zeros_like": _zeros_like, "ones_like": _ones_like, "all": _method("all"),
-              "any": _method("any"), "clip": _clip}
+              "zeros_like": _zeros_like, "ones_like": _ones_like, "all": _reduction("all"),
+              "any": _reduction("any"), "clip": _clip, "ndim": lambda a: a.ndim}

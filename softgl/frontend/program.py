@@ -19,8 +19,7 @@ from . import builtin_variables as BV
 from .errors import GLSLError
 from .parser import parse
 from .preprocess import preprocess
-from ..glsl import _trace
-from ..glsl._trace import Traced
+from ..glsl.trace import Traced, Unsupported
 from .runtime import convert, store, vector
 from .translate import Translator
 from .types import GType
@@ -46,9 +45,9 @@ class Stage:
         express is reported with the GLSL line it comes from."""
         try:
             self.main(G, True)
-        except _trace.Unsupported as exc:
+        except Unsupported as exc:
             line = _glsl_line(exc, self)
-            raise _trace.Unsupported(f"{exc.operation} ({self.kind} shader line {line})" if line
+            raise Unsupported(f"{exc.operation} ({self.kind} shader line {line})" if line
                                      else exc.operation) from None
 
     def uniforms(self) -> dict:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import glsl as _glsl
-from ..glsl._trace import Traced, Unsupported
+from ..glsl.trace import Traced, Unsupported
 from ..texture import lookup as _lookup
 from ..texture.masked import texture_where
 from ..texture.shadow import depth_mode_vec4, texture_shadow

@@ -10,23 +10,26 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._args import as_float32, broadcast, in_float64
-from ._trace import traceable
+from ._args import as_float32, broadcast, in_float64, quiet
+from .trace import traceable
 
-_DEG_PER_RAD = np.float32(180.0 / np.pi)
-_RAD_PER_DEG = np.float32(np.pi / 180.0)
+# float32 values as Python floats: literals of a compiled kernel
+_DEG_PER_RAD = float(np.float32(180.0 / np.pi))
+_RAD_PER_DEG = float(np.float32(np.pi / 180.0))
 
 
 @traceable
 def radians(degrees):
     """``radians(d) = pi/180 * d`` (§8.1)."""
-    return as_float32("degrees", degrees) * _RAD_PER_DEG
+    with quiet():
+        return as_float32("degrees", degrees) * _RAD_PER_DEG
 
 
 @traceable
 def degrees(radians):
     """``degrees(r) = 180/pi * r`` (§8.1)."""
-    return as_float32("radians", radians) * _DEG_PER_RAD
+    with quiet():
+        return as_float32("radians", radians) * _DEG_PER_RAD
 
 
 @traceable

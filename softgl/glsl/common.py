@@ -11,10 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from ._args import as_float32, broadcast, gentype, in_float64, integer, quiet, unify
-from ._trace import traceable
+from .trace import Traced, traceable
 
-_ZERO = np.float32(0.0)
-_ONE = np.float32(1.0)
 
 
 @traceable
@@ -35,7 +33,7 @@ def sign(x):
     if x.dtype != np.float32:
         return np.sign(x)
     with quiet():
-        return np.where(x > _ZERO, _ONE, np.where(x < _ZERO, -_ONE, x + _ZERO))[()]
+        return np.where(x > 0.0, 1.0, np.where(x < 0.0, -1.0, x + 0.0))[()]
 
 
 @traceable
@@ -110,15 +108,20 @@ def mod(x, y):
 
 
 def _min(x, y):
-    if x.dtype != np.float32:
+    if _dtype(x) != np.float32:
         return np.minimum(x, y)
-    return np.where(np.isnan(x) | (y < x), y, x)
+    return np.where(np.isnan(x) | np.less(y, x), y, x)
 
 
 def _max(x, y):
-    if x.dtype != np.float32:
+    if _dtype(x) != np.float32:
         return np.maximum(x, y)
-    return np.where(np.isnan(x) | (x < y), y, x)
+    return np.where(np.isnan(x) | np.greater(y, x), y, x)
+
+
+def _dtype(x):
+    # the float32 literal of a symbolic call is a Python float
+    return np.dtype(np.float32) if isinstance(x, float) else x.dtype
 
 
 @traceable
@@ -163,22 +166,22 @@ def mix(x, y, a):
     exactly ``y`` and ``mix(x, y, 0)`` exactly ``x`` for finite inputs. The selection
     form takes float, int, uint or bool ``x`` and ``y`` and keeps their type.
     """
-    a_arr = np.asarray(a)
+    a_arr = a if isinstance(a, Traced) else np.asarray(a)
     if a_arr.dtype == np.bool_:
         x, y = gentype("fiub", x=x, y=y)
         x, y, a_arr = broadcast(x=x, y=y, a=a_arr)
         return np.where(a_arr, y, x)[()]
     x, y = as_float32("x", x), as_float32("y", y)
-    x, y, a_arr = broadcast(x=x, y=y, a=as_float32("a", a_arr))
+    x, y, a_arr = broadcast(x=x, y=y, a=as_float32("a", a))
     with quiet():
-        return (x * (_ONE - a_arr) + y * a_arr)[()]
+        return (x * (1.0 - a_arr) + y * a_arr)[()]
 
 
 @traceable
 def step(edge, x):
     """0.0 where ``x < edge``, else 1.0 (§8.3). A NaN in either gives 1.0, as the comparison is false."""
     edge, x = broadcast(edge=as_float32("edge", edge), x=as_float32("x", x))
-    return np.where(x < edge, _ZERO, _ONE)[()]
+    return np.where(x < edge, 0.0, 1.0).astype(np.float32)[()]
 
 
 @traceable
@@ -193,8 +196,8 @@ def smoothstep(edge0, edge1, x):
     e0, e1, x = broadcast(edge0=as_float32("edge0", edge0), edge1=as_float32("edge1", edge1),
                           x=as_float32("x", x))
     with quiet():
-        t = _min(_max((x - e0) / (e1 - e0), _ZERO), _ONE)
-        return (t * t * (np.float32(3.0) - np.float32(2.0) * t))[()]
+        t = _min(_max((x - e0) / (e1 - e0), 0.0), 1.0)
+        return (t * t * (3.0 - 2.0 * t))[()]
 
 
 

@@ -8,26 +8,28 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._args import as_float32
-from ._trace import traceable
+from ._args import as_float32, broadcast_leading, components
+from .trace import traceable
 
 
 def _construct(n: int, args) -> np.ndarray:
     if not args:
         raise ValueError(f"vec{n}: expected at least one argument")
-    parts = [as_float32(f"vec{n} argument {i}", a) for i, a in enumerate(args)]
-    parts = [p[..., None] if p.ndim == 0 else p for p in parts]
-    if len(parts) == 1 and parts[0].shape[-1] == 1:
-        parts = parts * n
-    lead = np.broadcast_shapes(*(p.shape[:-1] for p in parts))
-    parts = [np.broadcast_to(p, lead + p.shape[-1:]) for p in parts]
-    out = np.concatenate(parts, axis=-1)
-    if out.shape[-1] < n:
-        raise ValueError(f"vec{n}: arguments give {out.shape[-1]} components, expected {n}")
+    names = [f"vec{n} argument {i}" for i in range(len(args))]
+    parts = [as_float32(name, a) for name, a in zip(names, args)]
+    parts = [p[..., None] if np.ndim(p) == 0 and not isinstance(p, float) else p for p in parts]
+    sizes = [components(name, p) for name, p in zip(names, parts)]
+    if len(parts) == 1 and sizes[0] == 1:
+        parts, sizes = parts * n, sizes * n
+    total = sum(sizes)
+    if total < n:
+        raise ValueError(f"vec{n}: arguments give {total} components, expected {n}")
     # GLSL drops extra components of the last argument only (vec3(v4) takes xyz).
-    if out.shape[-1] - parts[-1].shape[-1] >= n:
-        raise ValueError(f"vec{n}: too many arguments ({out.shape[-1]} components)")
-    return np.ascontiguousarray(out[..., :n])
+    if total - sizes[-1] >= n:
+        raise ValueError(f"vec{n}: too many arguments ({total} components)")
+    parts = broadcast_leading(*parts)
+    out = np.concatenate(parts, axis=-1)
+    return out if total == n else out[..., :n].copy()
 
 
 @traceable

@@ -41,7 +41,7 @@ import contextvars
 import numpy as np
 
 from ._args import as_float32, quiet
-from ._trace import traceable
+from .trace import Traced, traceable
 
 #: The precisions of §8.14.1 that ``derivatives=`` names.
 PRECISIONS = ("fine", "coarse")
@@ -102,7 +102,13 @@ def in_fragment_stage() -> bool:
 
 
 def _difference(name: str, p, axis: str, precision: str) -> np.ndarray:
-    """p[minuend] - p[subtrahend] per quad (:data:`DIFFERENCES`), same shape as ``p``."""
+    """p[minuend] - p[subtrahend] per quad (:data:`DIFFERENCES`), same shape as ``p``.
+
+    Traced (softgl.compile), the difference is a node of the kernel, which reads the same
+    taps from :data:`DIFFERENCES`.
+    """
+    if isinstance(p, Traced):
+        return as_float32("p", p).quad_difference(axis, precision)
     n = _stage.get()
     if n is None:
         raise ValueError(f"{name}: derivatives exist only inside a fragment shader (GLSL §8.14.1)")
@@ -153,24 +159,24 @@ def dFdyCoarse(p):
     return _difference("dFdyCoarse", p, "y", "coarse")
 
 
-def _width(dx, dy):
+def _width(p, dx, dy):
     with quiet():
-        return np.abs(dx) + np.abs(dy)
+        return np.abs(dx(p)) + np.abs(dy(p))
 
 
 @traceable
 def fwidth(p):
     """``abs(dFdx(p)) + abs(dFdy(p))`` (§8.14.1)."""
-    return _width(dFdx(p), dFdy(p))
+    return _width(p, dFdx, dFdy)
 
 
 @traceable
 def fwidthFine(p):
     """``abs(dFdxFine(p)) + abs(dFdyFine(p))`` (§8.14.1)."""
-    return _width(dFdxFine(p), dFdyFine(p))
+    return _width(p, dFdxFine, dFdyFine)
 
 
 @traceable
 def fwidthCoarse(p):
     """``abs(dFdxCoarse(p)) + abs(dFdyCoarse(p))`` (§8.14.1)."""
-    return _width(dFdxCoarse(p), dFdyCoarse(p))
+    return _width(p, dFdxCoarse, dFdyCoarse)

@@ -4,17 +4,20 @@ Component-wise on any shape; float32 in, float32 out. Where GLSL leaves a result
 undefined, softgl returns NaN (documented per function) so that bad math is visible.
 ``pow``, ``exp``, ``exp2``, ``log`` and ``log2`` are evaluated in float64 and rounded once
 to float32 (``_args.in_float64``), on the eager path and in compiled kernels alike: the
-two paths' float32 libraries (numpy's SIMD loops, libm) differ in the last bit.
+two paths' float32 libraries (numpy's SIMD loops, libm) differ in the last bit. The
+compiled kernels trace these functions as written (softgl.glsl.trace), so pow's NaN rule
+below is the only statement of it.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from ._args import as_float32, broadcast, in_float64, quiet
-from ._trace import traceable
+from .trace import traceable
 
 
 def _pow(x, y):
+    # GLSL pow's rule in softgl: NaN for every x < 0, else IEEE pow.
     return np.where(x < 0, np.nan, np.power(x, y))
 
 
@@ -69,4 +72,4 @@ def sqrt(x):
 def inversesqrt(x):
     """``1 / sqrt(x)``; inf at 0, NaN for ``x < 0`` (undefined for ``x <= 0`` in §8.2)."""
     with quiet():
-        return np.float32(1.0) / np.sqrt(as_float32("x", x))
+        return 1.0 / np.sqrt(as_float32("x", x))

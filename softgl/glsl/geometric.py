@@ -8,20 +8,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._args import as_float32, as_vector, broadcast, quiet, same_size
-from ._trace import traceable
+from ._args import as_float32, as_vector, broadcast, components, quiet, same_size
+from .trace import traceable
 
-_ZERO = np.float32(0.0)
-_ONE = np.float32(1.0)
-_TWO = np.float32(2.0)
-_TINY = np.finfo(np.float32).tiny
-_HUGE = np.finfo(np.float32).max
+# Python floats (float32 values): numpy keeps the other operand's float32, and the tracer
+# makes them literals of the compiled kernel.
+_TINY = float(np.finfo(np.float32).tiny)
+_HUGE = float(np.finfo(np.float32).max)
 
 
 def _dot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     # Sum left to right in float32, as a GLSL compiler's mul/add chain does.
     acc = x[..., 0:1] * y[..., 0:1]
-    for i in range(1, x.shape[-1]):
+    for i in range(1, components("x", x)):
         acc = acc + x[..., i:i + 1] * y[..., i:i + 1]
     return acc
 
@@ -77,12 +76,12 @@ def normalize(x):
     x = as_vector("x", x)
     with quiet():
         squared = _dot(x, x)
-        out = x / np.sqrt(squared)
-        rescale = ~((squared >= _TINY) & (squared <= _HUGE))[..., 0]
-        if rescale.any():
-            y = x[rescale] / np.max(np.abs(x[rescale]), axis=-1, keepdims=True)
-            out[rescale] = y / np.sqrt(_dot(y, y))
-        return out
+        in_range = (squared >= _TINY) & (squared <= _HUGE)
+        largest = np.abs(x[..., 0:1])
+        for i in range(1, components("x", x)):
+            largest = np.maximum(largest, np.abs(x[..., i:i + 1]))
+        scaled = x / largest
+        return np.where(in_range, x / np.sqrt(squared), scaled / np.sqrt(_dot(scaled, scaled)))
 
 
 @traceable
@@ -94,7 +93,7 @@ def faceforward(N, I, Nref):
     with quiet():
         d = _dot(Nref, I)
     N, d = broadcast(N=N, d=d)
-    return np.where(d < _ZERO, N, -N)
+    return np.where(d < 0.0, N, -N)
 
 
 @traceable
@@ -103,7 +102,7 @@ def reflect(I, N):
     I, N = as_vector("I", I), as_vector("N", N)
     same_size("I", I, "N", N)
     with quiet():
-        return I - _TWO * _dot(N, I) * N
+        return I - 2.0 * _dot(N, I) * N
 
 
 @traceable
@@ -121,10 +120,10 @@ def refract(I, N, eta):
     I, N = as_vector("I", I), as_vector("N", N)
     same_size("I", I, "N", N)
     eta = as_float32("eta", eta)
-    if eta.ndim and eta.shape[-1] != 1:
-        raise ValueError(f"eta: expected a float or shape (..., 1), got last axis {eta.shape[-1]}")
+    if components("eta", eta) != 1:
+        raise ValueError(f"eta: expected a float or shape (..., 1), got last axis {components('eta', eta)}")
     with quiet():
         d = _dot(N, I)
-        k = _ONE - eta * eta * (_ONE - d * d)
+        k = 1.0 - eta * eta * (1.0 - d * d)
         t = eta * I - (eta * d + np.sqrt(k)) * N
-        return np.where(k < _ZERO, _ZERO, t)
+        return np.where(k < 0.0, 0.0, t)

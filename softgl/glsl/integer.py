@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._args import integer, quiet, unify
-from ._trace import traceable
+from .trace import traceable
 
 _U32 = np.uint32
 _MASK32 = np.uint64(0xFFFFFFFF)

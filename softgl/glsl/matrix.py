@@ -16,8 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._args import as_float32, quiet
-from ._trace import traceable
+from ._args import as_float32, components, quiet
+from .trace import Traced, traceable
 
 _SIZES = (2, 3, 4)
 _KINDS = ("mat*vec", "vec*mat", "mat*mat")
@@ -34,8 +34,9 @@ def _matrix(name: str, m, square: bool = False) -> np.ndarray:
 
 def _vector(name: str, v, n: int) -> np.ndarray:
     v = as_float32(name, v)
-    if v.ndim == 0 or v.shape[-1] != n:
-        raise ValueError(f"{name}: expected a vector of shape (..., {n}), got {v.shape}")
+    if np.ndim(v) == 0 or components(name, v) != n:
+        shape = f"last axis {components(name, v)}" if isinstance(v, Traced) else np.shape(v)
+        raise ValueError(f"{name}: expected a vector of shape (..., {n}), got {shape}")
     return v
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._args import as_vector, integer, quiet
-from ._trace import traceable
+from .trace import traceable
 
 _FORMATS = {  # (components, bits, signed)
     "Unorm2x16": (2, 16, False), "Snorm2x16": (2, 16, True),

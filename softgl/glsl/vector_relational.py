@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._args import unify
-from ._trace import traceable
+from ._args import components, unify
+from .trace import Traced, traceable
 
 
 def _compare(op, kinds, x, y):
@@ -21,11 +21,12 @@ def _compare(op, kinds, x, y):
 
 
 def _bvec(name, x) -> np.ndarray:
-    a = np.asarray(x)
+    a = x if isinstance(x, Traced) else np.asarray(x)
     if a.dtype != np.bool_:
         raise TypeError(f"{name}: expected a bool vector, got dtype {a.dtype}")
     if a.ndim == 0:
         raise ValueError(f"{name}: expected shape (..., n), got a scalar")
+    components(name, a)
     return a
 
 

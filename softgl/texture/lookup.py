@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..glsl._trace import traceable
+from ..glsl.trace import traceable
 from ..glsl.derivatives import dFdxCoarse, dFdyCoarse, in_fragment_stage
 from ..numba_config import current_backend
 from . import filter_reference, kernels

@@ -8,7 +8,7 @@ equals ``texture()`` there and no lookup is spent elsewhere. The compiler's twin
 """
 import numpy as np
 
-from ..glsl._trace import traceable
+from ..glsl.trace import traceable
 from ..glsl.derivatives import dFdxCoarse, dFdyCoarse
 from .lookup import textureGrad
 

@@ -54,6 +54,20 @@ FUNCTIONS = [
     ("any/all/not", lambda x: sg.vec4(*(np.where(b, 1.0, 0.0) for b in (
         sg.any(sg.lessThanEqual(x, 0.5)), sg.all(sg.greaterThanEqual(x, 0.0)),
         sg.not_(sg.notEqual(x[..., :2], 1.0)))))),
+    ("ceil", sg.ceil), ("mod", lambda x: sg.mod(x, x[..., ::-1])), ("inversesqrt", sg.inversesqrt),
+    ("radians", sg.radians), ("degrees", sg.degrees), ("step", lambda x: sg.step(x[..., ::-1], x)),
+    ("mix", lambda x: sg.mix(x, x[..., ::-1], x[..., 1:2])), ("mix.literal", lambda x: sg.mix(x, 2.0, 0.3)),
+    ("smoothstep.literal", lambda x: sg.smoothstep(0.0, 1.0, x)), ("pow.literal", lambda x: sg.pow(x, 2.2)),
+    ("dot/length/distance", lambda x: sg.vec4(sg.dot(x, x[..., ::-1]), sg.length(x), sg.distance(x, x[..., ::-1]),
+                                              sg.length(x[..., :2]))),
+    ("cross", lambda x: sg.vec4(sg.cross(x[..., :3], x[..., 1:]), 1.0)),
+    ("faceforward", lambda x: sg.faceforward(x, x[..., ::-1], x)), ("reflect", lambda x: sg.reflect(x, x[..., ::-1])),
+    ("refract", lambda x: sg.refract(x, x[..., ::-1], x[..., 3:])),
+    ("refract.literal", lambda x: sg.refract(x, sg.normalize(x[..., ::-1]), 0.75)),
+    ("vec2/vec3", lambda x: sg.vec4(sg.vec2(x[..., 3:], x[..., :1]), sg.vec3(x)[..., 1:2], 1.5)),
+    ("equal.bool", lambda x: np.where(sg.notEqual(sg.lessThan(x, 0.0), sg.greaterThan(x, -1.0)), 1.0, 0.0)),
+    ("derivatives", lambda x: sg.fwidth(x) + sg.dFdxCoarse(x) - sg.dFdyFine(x) * x),
+    ("uniform matrix", lambda x: sg.mul(sg.transpose(M), sg.vec4(x[..., :3], 1.0), kind="mat*vec")),
 ]
 
 
