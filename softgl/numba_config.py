@@ -1,9 +1,10 @@
 """The one place numba is configured for softgl.
 
 Every kernel is compiled with ``cache=True`` so that the first-call compile cost is
-paid once per machine, not once per process. ``NUMBA_DISABLE_JIT=1`` turns every
-kernel into its plain-Python twin, which is how the test suite checks that the fast
-path and its interpreted form agree (and how NUMBA_BOUNDSCHECK-style debugging works).
+paid once per machine, not once per process. ``NUMBA_DISABLE_JIT=1`` runs every kernel
+as plain Python (for a debugger or a traceback inside a kernel); the test suite reruns
+a representative subset that way in a subprocess (tests/test_numba_config.py), so the
+kernels stay valid Python.
 A compilation (not a load from the disk cache) is announced once per process on stderr
 (:mod:`softgl.progress`), so a first draw that waits for numba says why.
 """
@@ -21,6 +22,13 @@ njit = numba.njit(cache=True, nogil=True, fastmath=False)
 
 #: Parallel kernel: the same, spread over the numba thread pool with ``numba.prange``.
 njit_parallel = numba.njit(cache=True, nogil=True, fastmath=False, parallel=True)
+
+#: Generated fragment kernels (softgl.compile): the same, with numpy's error model, so a
+#: float division by zero is IEEE (inf or NaN) as in GLSL, not a ZeroDivisionError.
+njit_ieee = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
+
+#: Small helpers inlined into their callers at the numba IR level (no call overhead).
+njit_inline = numba.njit(cache=True, nogil=True, fastmath=False, inline="always")
 
 prange = numba.prange
 

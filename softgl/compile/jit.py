@@ -1,5 +1,5 @@
-"""numba decorator of generated kernels: cached, nogil (run_chunks threads), no fast-math,
-IEEE division (0/0 is NaN, not an error)."""
-import numba
+"""The decorator that generated kernels and lookups import (``from softgl.compile.jit import
+njit``): softgl.numba_config's ``njit_ieee``, configured there with every other kernel."""
+from ..numba_config import njit_ieee as njit
 
-njit = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
+__all__ = ["njit"]

@@ -1,4 +1,4 @@
-"""Scalar helpers that generated kernels call: GLSL pow, texture views from raw pointers.
+"""Texture views from raw pointers: what generated kernels call to read a texture.
 
 Textures reach a generated kernel as :func:`sampler_pointers` tuples (scalars), not
 arrays: an array argument of a compiled call costs atomic reference counting on every
@@ -14,18 +14,8 @@ import numpy as np
 from numba import types
 from numba.extending import intrinsic
 
-from ..numba_config import njit
+from ..numba_config import njit_inline
 from ..texture.kernels import I_Q
-
-_NAN32 = np.float32(np.nan)
-
-
-@njit
-def gpow(x, y):
-    """softgl.glsl.pow: NaN for x < 0, else IEEE pow (in float64 there, as softgl.glsl.pow)."""
-    if x < 0:
-        return _NAN32
-    return np.power(x, y)
 
 
 def _pointer_cast(item):
@@ -55,7 +45,7 @@ def sampler_pointers(bound) -> tuple:
             tex.sizes.ctypes.data, tex.sizes.shape[0], int(bound.state[0][I_Q]))
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@njit_inline
 def texture_arrays(ptrs):
     """The (texels, 4) float32 data, (n,) offsets and (levels, 2) sizes behind ``ptrs``."""
     data, texels, offsets, images, sizes, levels, _ = ptrs
