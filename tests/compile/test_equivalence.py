@@ -16,8 +16,9 @@ import pytest
 
 import softgl as sg
 from softgl.compile import CompileFallbackWarning
+from softgl.testing import assert_bits_equal
 
-from .helpers import TRI_POS, TRIS, draw_both
+from helpers.compiled import TRI_POS, TRIS, draw_both
 
 
 
@@ -43,8 +44,8 @@ def fs_arith(f, u):
 def test_arithmetic_shader_is_bit_identical():
     (ce, ze), (cc, zc), prog = draw_both(vs, fs_arith, ATTRS, UNI)
     assert prog.compiler.failed is None and prog.compiler.stats["levels"] == 2
-    np.testing.assert_array_equal(cc, ce)
-    np.testing.assert_array_equal(zc, ze)
+    assert_bits_equal(cc, ce)
+    assert_bits_equal(zc, ze)
 
 
 def fs_copy(f, u):
@@ -56,7 +57,7 @@ def fs_copy(f, u):
 def test_copy_is_a_new_array_when_compiled():
     (ce, _), (cc, _), prog = draw_both(vs, fs_copy, ATTRS, UNI)
     assert prog.compiler.failed is None
-    np.testing.assert_array_equal(cc, ce)
+    assert_bits_equal(cc, ce)
 
 
 def fs_transcendental(f, u):
@@ -68,7 +69,7 @@ def fs_transcendental(f, u):
 def test_transcendental_shader_is_bit_identical():
     (ce, _), (cc, _), prog = draw_both(vs, fs_transcendental, ATTRS, UNI)
     assert prog.compiler.failed is None
-    np.testing.assert_array_equal(cc, ce)
+    assert_bits_equal(cc, ce)
 
 
 def test_flat_varyings_and_front_facing():
@@ -80,7 +81,7 @@ def test_flat_varyings_and_front_facing():
 
     (ce, _), (cc, _), prog = draw_both(vsf, fsf, ATTRS, UNI, flat=("v_col",))
     assert prog.compiler.failed is None
-    np.testing.assert_array_equal(cc, ce)
+    assert_bits_equal(cc, ce)
 
 
 @pytest.fixture(scope="module")
@@ -142,7 +143,7 @@ def test_fallback_runs_eagerly_with_one_warning():
     assert len(msgs) == 1 and "len()" in msgs[0] and "k = len(f.v_col)" in msgs[0]
     ref = sg.Framebuffer(16, 16)
     sg.draw(ref, sg.Program(vs, fs_len, compile=False), attributes=ATTRS, indices=TRIS, uniforms=UNI)
-    np.testing.assert_array_equal(fb.color, ref.color)
+    assert_bits_equal(fb.color, ref.color)
     with pytest.raises(sg.compile.Unsupported):
         sg.draw(sg.Framebuffer(16, 16), sg.Program(vs, fs_len, compile=True), attributes=ATTRS,
                 indices=TRIS, uniforms=UNI)
@@ -212,4 +213,4 @@ def test_an_unwritable_kernel_cache_falls_back_to_eager(tmp_path, monkeypatch):
         sg.draw(fb, prog, attributes=ATTRS, indices=TRIS, uniforms=UNI)
     msgs = [str(w.message) for w in caught if issubclass(w.category, CompileFallbackWarning)]
     assert len(msgs) == 1 and "internal error generating the kernel" in msgs[0]
-    np.testing.assert_array_equal(fb.color, ref.color)
+    assert_bits_equal(fb.color, ref.color)

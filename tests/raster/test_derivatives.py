@@ -18,6 +18,7 @@ from hypothesis import given, strategies as st
 import softgl as sg
 from softgl.testing import llvmpipe_texture as gl_oracle
 from softgl.testing.llvmpipe import GL_TEXTURE_2D, apply_sampler_state
+from softgl.testing import assert_bits_equal
 
 W, H = 16, 12
 POS = np.array([[-1, -1, 0, 1], [1, -1, 0, 1], [-1, 1, 0, 1], [1, 1, 0, 1]], np.float32)
@@ -121,7 +122,7 @@ def test_coarse_functions_and_option_follow_the_definition(compile):
 def test_second_derivatives_are_the_same_on_both_paths(compile):
     fn = lambda p, u: sg.vec4(sg.dFdxFine(sg.dFdyFine(p)), sg.dFdx(sg.dFdxCoarse(p)),  # noqa: E731
                               sg.dFdyCoarse(sg.dFdxFine(p)), sg.fwidth(sg.dFdy(p)))
-    np.testing.assert_array_equal(_softgl(fn, compile), _softgl(fn, False))
+    assert_bits_equal(_softgl(fn, compile), _softgl(fn, False))
     dxy = _fine(_fine(P)[1])[0]                                  # (p11 - p01) - (p10 - p00) per quad
     np.testing.assert_array_equal(_softgl(fn, compile)[..., 0], dxy)
 
@@ -228,4 +229,4 @@ def test_eager_and_compiled_derivatives_agree_bit_for_bit(seed, derivatives):
                           fragment=_all_derivatives, compile=compile, derivatives=derivatives)
         sg.draw(fb, prog, attrs, depth_test=False, cull_face=None)
         out.append(fb.color)
-    np.testing.assert_array_equal(out[1], out[0])
+    assert_bits_equal(out[1], out[0])

@@ -3,6 +3,8 @@ import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
 
+from softgl.testing import assert_bits_equal
+
 from raster_helpers import render
 
 W, H = 37, 29
@@ -31,6 +33,6 @@ def test_fast_and_reference_paths_agree(scene):
     pos, color, options = scene
     fast = render(pos, W, H, "numba", attrs={"a_color": color}, **options)
     ref = render(pos, W, H, "numpy", attrs={"a_color": color}, **options)
-    np.testing.assert_array_equal(fast.depth, ref.depth)             # same coverage, same z
+    assert_bits_equal(fast.depth, ref.depth)             # same coverage, same z
     np.testing.assert_array_equal(fast.color[..., 3] != 0, ref.color[..., 3] != 0)
     np.testing.assert_allclose(fast.color, ref.color, rtol=1e-6, atol=1e-6)

@@ -4,6 +4,7 @@ import pytest
 
 from softgl.numba_config import use_backend
 from softgl.raster import clip, setup
+from softgl.testing import assert_bits_equal
 
 
 def _random_clip(rng, n):
@@ -29,7 +30,7 @@ def test_setup_numba_equals_reference(seed, cull):
     for name in ("vert", "prim", "front", "edge", "bias", "area2", "zs", "inv_w", "bbox"):
         a, b = getattr(fast, name), getattr(ref, name)
         assert a.dtype == b.dtype and a.shape == b.shape, name
-        np.testing.assert_array_equal(a, b, err_msg=name)
+        assert_bits_equal(a, b, err_msg=name)
 
 
 @pytest.mark.parametrize("seed", range(8))
@@ -44,7 +45,7 @@ def test_clip_classification_numba_equals_reference(seed):
     with use_backend("numpy"):
         ref = clip.clip_triangles(pos, smooth, tris)
     for name in ("position", "smooth", "tris", "prim"):
-        np.testing.assert_array_equal(getattr(fast, name), getattr(ref, name), err_msg=name)
+        assert_bits_equal(getattr(fast, name), getattr(ref, name), err_msg=name)
 
 
 @pytest.mark.parametrize("seed", range(6))
@@ -68,9 +69,9 @@ def test_fused_visible_quads_equal_the_reference(seed, func):
     d1 = d0.copy()
     fast = rn.visible_quads(tri, d0, func, True)
     ref = rr.visible_quads(tri, d1, func, True)
-    np.testing.assert_array_equal(d0, d1)
+    assert_bits_equal(d0, d1)
 
     def records(q):
         r = np.stack([q.qy, q.qx, q.tri, q.mask], 1)
         return r[np.lexsort(r.T[::-1])]
-    np.testing.assert_array_equal(records(fast), records(ref))
+    assert_bits_equal(records(fast), records(ref))

@@ -6,6 +6,7 @@ from hypothesis import given, settings, strategies as st
 
 import softgl as sg
 from softgl.texture import filter_reference, kernels
+from softgl.testing import assert_bits_equal
 
 _RNG = np.random.default_rng(11)
 TEXTURES = [sg.Texture2D(_RNG.random((12, 7, 4)).astype(np.float32), mipmaps=True),
@@ -54,7 +55,7 @@ def test_fast_kernel_matches_reference(smp, tex, rows):
     s = sg.sampler2D(TEXTURES[tex], smp)
     assert kernels.fast_2d_grad_applies(s.state[0])
     fast, ref = _run_both(s, rows)
-    np.testing.assert_array_equal(fast, ref)
+    assert_bits_equal(fast, ref)
     assert np.array_equal(fast.view(np.uint32), ref.view(np.uint32))   # -0.0 vs 0.0 too
 
 
@@ -72,7 +73,7 @@ def test_repeated_derivatives_match_reference(smp, tex, seed, pool):
     bias = rng.choice(np.array([0, -0.0, 0.5, -2, 40], np.float32), n)
     rows = np.concatenate([P, d, bias[:, None]], 1)
     fast, ref = _run_both(sg.sampler2D(TEXTURES[tex], smp), rows)
-    np.testing.assert_array_equal(fast.view(np.uint32), ref.view(np.uint32))
+    assert_bits_equal(fast, ref)
 
 
 @settings(max_examples=100, deadline=None)
@@ -88,7 +89,7 @@ def test_fast_kernel_matches_generic_kernel(smp, rows):
         out = np.empty((len(a), 4), np.float32)
         kern(t.data, t.offsets, t.sizes, ints, fs, coords, np.zeros(0, np.float32), grads, bias, out)
         outs.append(out.view(np.uint32))
-    np.testing.assert_array_equal(outs[0], outs[1])
+    assert_bits_equal(outs[0], outs[1])
 
 
 def test_grid_of_special_values():
@@ -104,7 +105,7 @@ def test_grid_of_special_values():
                     fast = sg.textureGrad(s, P, dx, dy)
                     with sg.use_backend("numpy"):
                         ref = sg.textureGrad(s, P, dx, dy)
-                np.testing.assert_array_equal(fast.view(np.uint32), ref.view(np.uint32))
+                assert_bits_equal(fast, ref)
                 assert np.isfinite(fast).all()
 
 

@@ -6,6 +6,7 @@ from hypothesis import given, settings, strategies as st
 
 import softgl as sg
 from softgl.texture import filter_reference, kernels
+from softgl.testing import assert_bits_equal
 
 _RNG = np.random.default_rng(5)
 CUBES = [sg.TextureCube(_RNG.random((6, 8, 8, 4)).astype(np.float32), mipmaps=True),
@@ -44,8 +45,8 @@ def test_fast_cube_matches_generic_kernel_and_reference(smp, cube, rows):
         outs.append(out)
     with np.errstate(all="ignore"):
         ref = filter_reference.sample(t, s.sampler, R, None, g[:, :3], g[:, 3:], bias)
-    np.testing.assert_array_equal(outs[0].view(np.uint32), outs[1].view(np.uint32))
-    np.testing.assert_array_equal(outs[0].view(np.uint32), ref.view(np.uint32))
+    assert_bits_equal(outs[0], outs[1])
+    assert_bits_equal(outs[0], ref)
 
 
 @pytest.mark.parametrize("spec", [dict(min_filter="linear_mipmap_linear", seamless=False),

@@ -1,6 +1,6 @@
 """The numba fast path and the numpy reference agree bit for bit, on random inputs, in every mode.
 
-Tolerance: none (assert_array_equal); both evaluate the same float32 operations in the
+Tolerance: none (assert_bits_equal); both evaluate the same float32 operations in the
 same order, with log2 correctly rounded from float64.
 """
 import os
@@ -12,6 +12,7 @@ from hypothesis import given, strategies as st
 
 import softgl as sg
 from softgl.enums import MAG_FILTERS, MIN_FILTERS, WRAP_MODES
+from softgl.testing import assert_bits_equal
 
 _RNG = np.random.default_rng(7)
 TEX2D = sg.Texture2D(_RNG.random((12, 7, 4)).astype(np.float32), mipmaps=True)
@@ -45,7 +46,7 @@ def test_fast_path_matches_reference(smp, seed, cube, grad):
     else:
         lod = rng.uniform(-2, 6, (n, 1)).astype(np.float32)
         fast, ref = both(lambda: sg.textureLod(s, P, lod))
-    np.testing.assert_array_equal(fast, ref)
+    assert_bits_equal(fast, ref)
 
 
 def test_nan_and_inf_inputs_are_defined_on_both_paths():
@@ -56,7 +57,7 @@ def test_nan_and_inf_inputs_are_defined_on_both_paths():
     for s, P in ((sg.sampler2D(TEX2D, smp), P2), (sg.samplerCube(CUBE, smp), P3)):
         for call in (lambda: sg.textureGrad(s, P, P, P[::-1]), lambda: sg.textureLod(s, P, P[:, :1])):
             fast, ref = both(call)
-            np.testing.assert_array_equal(fast, ref)
+            assert_bits_equal(fast, ref)
             assert np.isfinite(fast).all()
 
 
