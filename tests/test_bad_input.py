@@ -17,7 +17,7 @@ import pytest
 import softgl as sg
 from softgl import cli, io
 
-from hard_case_helpers import F32
+from helpers.hard_cases import F32
 
 V3 = np.ones((2, 3), F32)
 TEX = sg.Texture2D(np.zeros((4, 4, 4), F32))

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -109,3 +110,16 @@ def test_only_the_filters_suite_takes_a_scheduler(capsys):
 
     assert main(["bench", "scenes", "--scheduler", "threads"]) == 2
     assert "only the filters suite runs on Dask" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("suite", ["sampling", "raster"])
+def test_checkout_suites_say_they_need_a_checkout(suite, tmp_path, monkeypatch):
+    from argparse import Namespace
+
+    from softgl.bench import _script, bench_command
+    monkeypatch.chdir(tmp_path)                   # an installed softgl: no benchmarks/ folder here
+    with pytest.raises(ValueError, match="source checkout"):
+        bench_command(Namespace(suite=suite))
+    root = Path(__file__).resolve().parents[2]
+    monkeypatch.chdir(root)
+    assert _script(suite) == root / "benchmarks" / f"bench_{suite}.py"

@@ -6,8 +6,9 @@ from hypothesis import given
 import softgl as sg
 from softgl.testing import llvmpipe
 from softgl.testing import strategies as gs
+from softgl.testing import assert_bits_equal
 
-from hard_case_helpers import F32, assert_bits_equal
+from helpers.hard_cases import F32
 
 
 def test_normalize_zero_vector_is_nan():

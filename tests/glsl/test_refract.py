@@ -14,8 +14,9 @@ from hypothesis import strategies as st
 import softgl as sg
 from softgl.testing import llvmpipe
 from softgl.testing import strategies as gs
+from softgl.testing import assert_bits_equal
 
-from hard_case_helpers import F32, assert_bits_equal, refract_formula
+from helpers.hard_cases import F32, refract_formula
 
 N_UP = np.array([0.0, 1.0, 0.0], F32)
 ETA2 = F32(2.0)

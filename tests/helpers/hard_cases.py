@@ -1,4 +1,5 @@
-"""Shared helpers of the hard-case catalogue (tests/hard_cases)."""
+"""Helpers of the hard cases (docs/hard_cases.md): coded textures, the step-by-step refract
+formula, clip-space triangles and coverage counts."""
 from __future__ import annotations
 
 import numpy as np
@@ -6,20 +7,6 @@ import numpy as np
 import softgl as sg
 
 F32 = np.float32
-
-
-def bits(a) -> np.ndarray:
-    """The float32 bit patterns of ``a`` (compares -0.0 and NaN payloads exactly)."""
-    return np.ascontiguousarray(a, F32).view(np.uint32)
-
-
-def assert_bits_equal(a, b):
-    """Bit-identical float32 arrays (signs of zeros included; any NaN equals any NaN)."""
-    a, b = np.asarray(a, F32), np.asarray(b, F32)
-    assert a.shape == b.shape, (a.shape, b.shape)
-    both_nan = np.isnan(a) & np.isnan(b)
-    same = (bits(a) == bits(b)) | both_nan
-    assert same.all(), f"differ at {np.argwhere(~same).tolist()}: {a[~same]} vs {b[~same]}"
 
 
 def refract_formula(I, N, eta):

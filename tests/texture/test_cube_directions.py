@@ -17,8 +17,9 @@ from hypothesis import strategies as st
 import softgl as sg
 from softgl.testing import strategies as gs
 from softgl.texture import cube_faces
+from softgl.testing import assert_bits_equal
 
-from hard_case_helpers import F32, assert_bits_equal, face_coded_cube
+from helpers.hard_cases import F32, face_coded_cube
 
 NEAREST = sg.Sampler(min_filter="nearest", mag_filter="nearest", seamless=True)
 LINEAR = sg.Sampler(min_filter="linear", mag_filter="linear", seamless=True)

@@ -11,8 +11,9 @@ from hypothesis import strategies as st
 
 import softgl as sg
 from softgl.testing import strategies as gs
+from softgl.testing import assert_bits_equal
 
-from hard_case_helpers import F32, assert_bits_equal, level_coded, texel_coded_2d
+from helpers.hard_cases import F32, level_coded, texel_coded_2d
 
 W = 4
 IMG = texel_coded_2d(W, W)
