@@ -205,7 +205,9 @@ def _render_arguments(p: argparse.ArgumentParser) -> None:
 def _bench_arguments(p: argparse.ArgumentParser) -> None:
     from .bench import SUITES
 
-    p.add_argument("suite", nargs="?", default="filters", choices=SUITES)
+    p.add_argument("suite", nargs="?", default="filters", choices=SUITES,
+                   help="filters and scenes are installed with softgl; sampling and raster run "
+                        "benchmarks/bench_SUITE.py of a source checkout, from its root folder")
     p.add_argument("-o", "--output", default="bench-report", help="report folder")
     p.add_argument("--quick", action="store_true", help="fewer repeats, smaller sizes")
     p.add_argument("--scheduler", default=None, metavar="threads|processes|ADDRESS",

@@ -4,7 +4,8 @@
 ground truth (:mod:`.filters`); ``softgl bench scenes -o DIR``: frame time of the earth
 and envmap scenes per effect, split by pipeline stage, with Mesa llvmpipe's time for the
 same GLSL scene as a ratio (:mod:`.scenes`). ``sampling`` and ``raster`` run the
-throughput scripts ``benchmarks/bench_sampling.py`` / ``bench_raster.py`` of a checkout.
+throughput scripts ``benchmarks/bench_sampling.py`` / ``bench_raster.py`` of a source
+checkout (they are not installed with the package), from the current directory.
 Timing method: :mod:`.timing`.
 """
 from __future__ import annotations
@@ -17,10 +18,12 @@ SUITES = ("filters", "scenes", "sampling", "raster")
 
 
 def _script(suite: str) -> Path:
-    path = Path(__file__).resolve().parents[2] / "benchmarks" / f"bench_{suite}.py"
+    """benchmarks/bench_SUITE.py under the current directory, a softgl source checkout."""
+    path = Path.cwd() / "benchmarks" / f"bench_{suite}.py"
     if not path.is_file():
-        raise ValueError(f"suite {suite!r}: it runs benchmarks/bench_{suite}.py from a softgl checkout, "
-                         f"not found at {path}")
+        raise ValueError(f"suite {suite!r}: runs benchmarks/bench_{suite}.py of a softgl source checkout "
+                         f"(not part of an installed softgl); run it from the checkout's root folder "
+                         f"(not found: {path})")
     return path
 
 
