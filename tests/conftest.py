@@ -1,14 +1,13 @@
-"""Shared test configuration: hypothesis profiles, the llvmpipe oracle fixture, and
-tests/ on sys.path so that test files import shared helpers as ``helpers.<module>``."""
+"""Shared test configuration: hypothesis profiles and the llvmpipe oracle fixture.
+
+Helpers shared by several test files are modules imported by their package path from
+the repository root, ``from tests.helpers.hard_cases import ...`` (pytest's importlib
+mode resolves it wherever pytest runs).
+"""
 import os
-import sys
-from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, settings
-
-if str(Path(__file__).parent) not in sys.path:
-    sys.path.insert(0, str(Path(__file__).parent))
 
 # "ci" keeps the whole suite within a few minutes on 2 cores; "thorough" is for long runs:
 #   pytest --hypothesis-profile=thorough

@@ -17,7 +17,7 @@ import pytest
 import softgl as sg
 from softgl import cli, io
 
-from helpers.hard_cases import F32
+from tests.helpers.hard_cases import F32
 
 V3 = np.ones((2, 3), F32)
 TEX = sg.Texture2D(np.zeros((4, 4, 4), F32))

@@ -11,7 +11,7 @@ import pytest
 
 import softgl as sg
 
-from helpers.hard_cases import F32, face_coded_cube
+from tests.helpers.hard_cases import F32, face_coded_cube
 
 _SCRIPT = r"""
 import hashlib, numba, numpy as np

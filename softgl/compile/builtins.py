@@ -134,7 +134,7 @@ def textureGradOffset(s, P, dPdx, dPdy, offset):
 
 
 def _projected(s, P):
-    """textureProj's P.xy / P.z (vec3) or P.xy / P.w (vec4), as lookup._projected."""
+    """textureProj's P.xy / P.z (vec3) or P.xy / P.w (vec4), as softgl.texture.lookup projects."""
     if not isinstance(s, sampler2D):
         raise TypeError(f"s: the textureProj functions take a sampler2D, got {type(s).__name__}")
     if not isinstance(P, Sym):

@@ -18,7 +18,7 @@ import softgl as sg
 from softgl.compile import CompileFallbackWarning
 from softgl.testing import assert_bits_equal
 
-from helpers.compiled import TRI_POS, TRIS, draw_both
+from tests.helpers.compiled import TRI_POS, TRIS, draw_both
 
 
 

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 import softgl as sg
 
-from helpers.compiled import TRI_POS, TRIS, draw_both
+from tests.helpers.compiled import TRI_POS, TRIS, draw_both
 
 V3_LEAVES = ["f.v_a", "f.v_b", "u.c3", "sg.vec3(0.25, -0.5, 1.0)"]
 S_LEAVES = ["f.v_s[:, None]", "u.c1", "0.7", "f.v_a[:, 1:2]"]

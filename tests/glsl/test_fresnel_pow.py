@@ -18,7 +18,7 @@ from softgl.testing import llvmpipe
 from softgl.testing import strategies as gs
 from shaders_py.envmap import fresnel_weight
 
-from helpers.hard_cases import F32
+from tests.helpers.hard_cases import F32
 
 
 def _uniforms(schlick=False, power=5.0):

@@ -8,7 +8,7 @@ from softgl.testing import llvmpipe
 from softgl.testing import strategies as gs
 from softgl.testing import assert_bits_equal
 
-from helpers.hard_cases import F32
+from tests.helpers.hard_cases import F32
 
 
 def test_normalize_zero_vector_is_nan():

@@ -16,7 +16,7 @@ from softgl.testing import llvmpipe
 from softgl.testing import strategies as gs
 from softgl.testing import assert_bits_equal
 
-from helpers.hard_cases import F32, refract_formula
+from tests.helpers.hard_cases import F32, refract_formula
 
 N_UP = np.array([0.0, 1.0, 0.0], F32)
 ETA2 = F32(2.0)

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 import softgl as sg
 from softgl.raster import rasterize_numba
 
-from helpers.hard_cases import F32, coverage_count, draw_clip, window_to_clip
+from tests.helpers.hard_cases import F32, coverage_count, draw_clip, window_to_clip
 
 BACKENDS = ("numba", "numpy")
 

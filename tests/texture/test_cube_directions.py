@@ -19,7 +19,7 @@ from softgl.testing import strategies as gs
 from softgl.texture import cube_faces
 from softgl.testing import assert_bits_equal
 
-from helpers.hard_cases import F32, face_coded_cube
+from tests.helpers.hard_cases import F32, face_coded_cube
 
 NEAREST = sg.Sampler(min_filter="nearest", mag_filter="nearest", seamless=True)
 LINEAR = sg.Sampler(min_filter="linear", mag_filter="linear", seamless=True)

@@ -13,7 +13,7 @@ import softgl as sg
 from softgl.testing import strategies as gs
 from softgl.testing import assert_bits_equal
 
-from helpers.hard_cases import F32, level_coded, texel_coded_2d
+from tests.helpers.hard_cases import F32, level_coded, texel_coded_2d
 
 W = 4
 IMG = texel_coded_2d(W, W)
