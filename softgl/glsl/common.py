@@ -14,7 +14,6 @@ from ._args import as_float32, broadcast, gentype, in_float64, integer, quiet, u
 from .trace import Traced, traceable
 
 
-
 @traceable
 def abs(x):
     """Absolute value of a float or int (§8.3); int wraps: ``abs(int32(-2**31)) == -2**31``."""
@@ -198,7 +197,6 @@ def smoothstep(edge0, edge1, x):
     with quiet():
         t = _min(_max((x - e0) / (e1 - e0), 0.0), 1.0)
         return (t * t * (3.0 - 2.0 * t))[()]
-
 
 
 @traceable
