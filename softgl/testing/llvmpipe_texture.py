@@ -18,8 +18,8 @@ _GL_RGBA, _GL_FLOAT, _GL_UNSIGNED_BYTE = 0x1908, 0x1406, 0x1401
 
 _VS = """#version 450
 uniform {kind} tex;
-in {pvec} in_p; in float in_lod; in {pvec} in_dx; in {pvec} in_dy;
-out vec4 out_c;
+in {pvec} in_p; in float in_lod; in {dvec} in_dx; in {dvec} in_dy;
+{out} out_c;
 void main() {{ out_c = {call}; }}
 """
 #: ``call``: one of these names, or any vec4 GLSL expression of tex, in_p, in_lod, in_dx, in_dy
@@ -28,35 +28,42 @@ _CALLS = {"lod": "textureLod(tex, in_p, in_lod)", "grad": "textureGrad(tex, in_p
           "fetch": "texelFetch(tex, ivec2(in_p), int(in_lod))"}
 
 
+#: the varying each result kind is read back through
+_OUTS = {"f": ("out vec4", np.float32), "i": ("flat out ivec4", np.int32), "u": ("flat out uvec4", np.uint32)}
+
+
+def _vec(n):
+    return "float" if n == 1 else f"vec{n}"
+
+
 @functools.lru_cache(maxsize=None)
-def _program(ctx, kind, call, dim):
-    pvec = f"vec{dim}"
-    return ctx.program(vertex_shader=_VS.format(kind=kind, pvec=pvec, call=_CALLS.get(call, call)),
-                       varyings=["out_c"])
+def _program(ctx, kind, call, dim, ddim, out):
+    source = _VS.format(kind=kind, pvec=_vec(dim), dvec=_vec(ddim), out=_OUTS[out][0],
+                        call=_CALLS.get(call, call))
+    return ctx.program(vertex_shader=source, varyings=["out_c"])
 
 
-def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call):
+def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call, out="f"):
     n, dim = p.shape
-    prog = _program(ctx, kind, call, dim)
+    dx = np.zeros_like(p) if dx is None else np.asarray(dx, np.float32)
+    dy = np.zeros_like(p) if dy is None else np.asarray(dy, np.float32)
+    ddim = dx.shape[1]
+    prog = _program(ctx, kind, call, dim, ddim, out)
     lod = np.broadcast_to(np.asarray(0.0 if lod is None else lod, np.float32).reshape(-1), (n,))
-    dx = np.zeros_like(p) if dx is None else dx
-    dy = np.zeros_like(p) if dy is None else dy
     attrs = np.concatenate([p, lod[:, None], dx, dy], axis=1).astype("f4")
     vbo = ctx.buffer(attrs.tobytes())
-    fmt = f"{dim}f 1f {dim}f {dim}f"
-    names = [a for a in ("in_p", "in_lod", "in_dx", "in_dy") if a in prog]
-    layout = fmt if len(names) == 4 else None
-    if layout is None:  # the compiler dropped unused inputs: skip them with padding
-        keep = {"in_p": f"{dim}f", "in_lod": "1f", "in_dx": f"{dim}f", "in_dy": f"{dim}f"}
-        layout = " ".join(keep[a] if a in prog else f"{keep[a][0]}x4" for a in keep)
+    widths = {"in_p": dim, "in_lod": 1, "in_dx": ddim, "in_dy": ddim}
+    names = [a for a in widths if a in prog]
+    # the compiler drops unused inputs: skip them with padding
+    layout = " ".join(f"{widths[a]}f" if a in prog else f"{widths[a]}x4" for a in widths)
     vao = ctx.vertex_array(prog, [(vbo, layout, *names)] if names else [])
-    out = ctx.buffer(reserve=n * 16)
+    buf = ctx.buffer(reserve=n * 16)
     tex.use(0)
     apply_sampler_state(target, smp)
     import moderngl
-    vao.transform(out, mode=moderngl.POINTS, vertices=n)
-    result = np.frombuffer(out.read(), np.float32).reshape(n, 4).copy()
-    for obj in (vao, vbo, out):
+    vao.transform(buf, mode=moderngl.POINTS, vertices=n)
+    result = np.frombuffer(buf.read(), _OUTS[out][1]).reshape(n, 4).copy()
+    for obj in (vao, vbo, buf):
         obj.release()
     return result
 
@@ -140,5 +147,89 @@ def sample_cube(ctx, levels, smp, p, lod=None, dx=None, dy=None, call="lod"):
     try:
         return _run(ctx, "samplerCube", tex, GL_TEXTURE_CUBE_MAP, smp, np.asarray(p, np.float32),
                     lod, dx, dy, call)
+    finally:
+        tex.release()
+
+
+# ----- further targets (3D, arrays, depth compare, integer) through raw GL calls -----
+GL_TEXTURE_3D, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP_ARRAY = 0x806F, 0x8C1A, 0x9009
+_COMPARE_MODE, _COMPARE_FUNC, _COMPARE_REF_TO_TEXTURE = 0x884C, 0x884D, 0x884E
+#: texel dtype -> (internal format, format, type) of glTexImage*
+_FORMATS = {"f": (0x8814, _GL_RGBA, _GL_FLOAT), "i": (0x8D82, 0x8D99, 0x1404),
+            "u": (0x8D70, 0x8D99, 0x1405), "depth": (0x8CAC, 0x1902, _GL_FLOAT)}
+
+
+@functools.lru_cache(maxsize=1)
+def _raw():
+    import ctypes
+    import ctypes.util
+
+    egl = ctypes.CDLL(ctypes.util.find_library("EGL"))
+    egl.eglGetProcAddress.restype = ctypes.c_void_p
+    egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+    u, i, p = ctypes.c_uint, ctypes.c_int, ctypes.c_void_p
+
+    def fn(name, *args):
+        return ctypes.CFUNCTYPE(None, *args)(egl.eglGetProcAddress(name))
+    return {"gen": fn(b"glGenTextures", i, p), "delete": fn(b"glDeleteTextures", i, p),
+            "bind": fn(b"glBindTexture", u, u), "active": fn(b"glActiveTexture", u),
+            "image2d": fn(b"glTexImage2D", u, i, i, i, i, i, u, u, p),
+            "image3d": fn(b"glTexImage3D", u, i, i, i, i, i, i, u, u, p)}
+
+
+class RawTexture:
+    """A GL texture object of any target made with glTexImage2D / 3D; ``use(0)`` binds it.
+
+    ``levels`` [(D, H, W, 4) ...] for 3D and array targets (a cube map array's layer-faces
+    as D = 6 * layers), [(H, W, 4)] for 2D, [(6, S, S, 4)] for a cube map; ``kind`` "f"
+    (RGBA32F), "i" (RGBA32I), "u" (RGBA32UI) or "depth" (DEPTH_COMPONENT32F, one channel,
+    compare mode on with ``compare`` the GL compare function, e.g. 0x0203 for LEQUAL)."""
+
+    def __init__(self, target, levels, kind="f", compare=None):
+        import ctypes
+
+        gl = _raw()
+        self.target, self.name = target, ctypes.c_uint(0)
+        gl["gen"](1, ctypes.byref(self.name))
+        self.use(0)
+        internal, fmt, typ = _FORMATS[kind]
+        dtype = {"i": np.int32, "u": np.uint32}.get(kind, np.float32)
+        for d, lv in enumerate(levels):
+            a = np.ascontiguousarray(lv, dtype)
+            if target == GL_TEXTURE_2D:
+                gl["image2d"](target, d, internal, a.shape[1], a.shape[0], 0, fmt, typ, a.ctypes.data)
+            elif target == GL_TEXTURE_CUBE_MAP:
+                for f in range(6):
+                    gl["image2d"](GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, d, internal, a.shape[2], a.shape[1], 0,
+                                  fmt, typ, np.ascontiguousarray(a[f]).ctypes.data)
+            else:
+                gl["image3d"](target, d, internal, a.shape[2], a.shape[1], a.shape[0], 0, fmt, typ,
+                              a.ctypes.data)
+        gl_functions()["i"](target, _COMPARE_MODE, _COMPARE_REF_TO_TEXTURE if compare else 0)
+        if compare:
+            gl_functions()["i"](target, _COMPARE_FUNC, compare)
+
+    def use(self, unit=0):
+        gl = _raw()
+        gl["active"](0x84C0 + unit)
+        gl["bind"](self.target, self.name.value)
+
+    def release(self):
+        import ctypes
+
+        _raw()["delete"](1, ctypes.byref(self.name))
+
+
+def sample_target(ctx, kind, target, levels, smp, p, lod=None, dx=None, dy=None, call="lod",
+                  texels="f", compare=None, seamless=True):
+    """Look up a GLSL sampler ``kind`` ("sampler3D", "isampler2DArray", "samplerCubeShadow",
+    ...) of a RawTexture(target, levels, texels, compare) with softgl Sampler ``smp``;
+    ``call`` as for sample_2d. Returns (n, 4) float32, or int32 / uint32 for integer
+    samplers (``texels`` "i" / "u")."""
+    tex = RawTexture(target, levels, texels, compare)
+    (ctx.enable_direct if seamless else ctx.disable_direct)(GL_TEXTURE_CUBE_MAP_SEAMLESS)
+    try:
+        out = texels if texels in ("i", "u") else "f"
+        return _run(ctx, kind, tex, target, smp, np.asarray(p, np.float32), lod, dx, dy, call, out)
     finally:
         tex.release()

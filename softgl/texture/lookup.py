@@ -14,6 +14,8 @@ from ..glsl.derivatives import dFdxCoarse, dFdyCoarse, in_fragment_stage
 from ..numba_config import current_backend
 from . import filter_reference, kernels
 from .binding import _BoundSampler, sampler2D
+from .fetch import fetch_texels
+from .targets import other_targets, per_element_levels
 
 _EMPTY_GRADS = np.zeros((0, 0), np.float32)
 
@@ -82,6 +84,7 @@ def texel_offset(name: str, s, offset) -> tuple[int, int]:
 
 
 @traceable
+@other_targets
 def texture(s, P, bias=None) -> np.ndarray:
     """GLSL texture(): implicit LOD from the 2x2-quad derivatives of P in a fragment stage
     (GL 4.6 §8.14.1), one per quad (dFdxCoarse / dFdyCoarse, as llvmpipe's per-quad LOD,
@@ -98,6 +101,7 @@ def _implicit(s, P, bias, offset):
 
 
 @traceable
+@other_targets
 def textureOffset(s, P, offset, bias=None) -> np.ndarray:  # noqa: N802
     """GLSL textureOffset(sampler2D, P, ivec2 offset [, bias]): texture() with (du, dv) =
     offset added to u, v at every level (GL 4.6 §8.14.2); lambda is texture()'s."""
@@ -106,6 +110,7 @@ def textureOffset(s, P, offset, bias=None) -> np.ndarray:  # noqa: N802
 
 
 @traceable
+@other_targets
 def textureLodOffset(s, P, lod, offset) -> np.ndarray:  # noqa: N802
     """GLSL textureLodOffset(sampler2D, P, lod, ivec2 offset): textureLod with a texel offset."""
     offset = texel_offset("textureLodOffset", s, offset)
@@ -113,6 +118,7 @@ def textureLodOffset(s, P, lod, offset) -> np.ndarray:  # noqa: N802
 
 
 @traceable
+@other_targets
 def textureGradOffset(s, P, dPdx, dPdy, offset) -> np.ndarray:  # noqa: N802
     """GLSL textureGradOffset(sampler2D, P, dPdx, dPdy, ivec2 offset): textureGrad with a texel offset."""
     offset = texel_offset("textureGradOffset", s, offset)
@@ -121,12 +127,14 @@ def textureGradOffset(s, P, dPdx, dPdy, offset) -> np.ndarray:  # noqa: N802
 
 
 @traceable
+@other_targets
 def textureLod(s, P, lod) -> np.ndarray:  # noqa: N802  (GLSL's name)
     """GLSL textureLod(): lambda_base = lod (§8.14.1), then bias and [min_lod, max_lod]."""
     return _run(s, _coords("P", s, P), lod=lod)
 
 
 @traceable
+@other_targets
 def textureGrad(s, P, dPdx, dPdy) -> np.ndarray:  # noqa: N802
     """GLSL textureGrad(): explicit derivatives of P; on a cube, of the direction (quotient rule)."""
     P, dx, dy = _grad_args(s, P, dPdx, dPdy)
@@ -161,6 +169,7 @@ def _projected(s, P) -> np.ndarray:
 
 
 @traceable
+@other_targets
 def textureProj(s, P, bias=None) -> np.ndarray:  # noqa: N802
     """GLSL textureProj(sampler2D, vec3 | vec4 P [, bias]): texture() at the projected
     coordinates (:func:`_projected`); the implicit LOD is that of the projected coordinates."""
@@ -168,18 +177,21 @@ def textureProj(s, P, bias=None) -> np.ndarray:  # noqa: N802
 
 
 @traceable
+@other_targets
 def textureProjLod(s, P, lod) -> np.ndarray:  # noqa: N802
     """GLSL textureProjLod(sampler2D, vec3 | vec4 P, lod): textureLod at the projected coordinates."""
     return textureLod(s, _projected(s, P), lod)
 
 
 @traceable
+@other_targets
 def textureProjGrad(s, P, dPdx, dPdy) -> np.ndarray:  # noqa: N802
     """GLSL textureProjGrad(sampler2D, vec3 | vec4 P, vec2 dPdx, vec2 dPdy): textureGrad at the
     projected coordinates; dPdx, dPdy are derivatives of the projected coordinates (§8.9.2)."""
     return textureGrad(s, _projected(s, P), dPdx, dPdy)
 
 
+@other_targets
 def textureQueryLevels(s) -> int:  # noqa: N802
     """GLSL textureQueryLevels() (§8.9.1): the levels a lookup can reach, q - level_base + 1
     with q = min(last level held, max_level) (GL 4.6 §8.14.3); llvmpipe returns the same."""
@@ -214,12 +226,14 @@ def _offset(offset) -> np.ndarray:
     return a.astype(np.int64)
 
 
+@other_targets
 def texelFetch(s, ij, lod) -> np.ndarray:  # noqa: N802
     """GLSL texelFetch(sampler2D, ivec2, int) (§8.9.8 / GL 4.6 §11.1.3.2): texel ij of level
     base + lod, unfiltered; texels outside the level read (0, 0, 0, 0)."""
     return _fetch(s, "texelFetch", ij, lod, np.zeros(2, np.int64))
 
 
+@other_targets
 def texelFetchOffset(s, ij, lod, offset) -> np.ndarray:  # noqa: N802
     """GLSL texelFetchOffset(sampler2D, ivec2, int, ivec2 offset): texelFetch of ij + offset
     (§8.9.8), offset in [-8, 7] per component."""
@@ -234,15 +248,20 @@ def _fetch(s, name, ij, lod, offset) -> np.ndarray:
         raise TypeError(f"ij: expected integer texel coordinates, got dtype {a.dtype}")
     if a.ndim == 0 or a.shape[-1] != 2:
         raise ValueError(f"ij: expected shape (..., 2), got {a.shape}")
+    i, j = a[..., 0].astype(np.int64) + offset[0], a[..., 1].astype(np.int64) + offset[1]
+    if np.ndim(lod):                  # a level per element (fetch.fetch_texels)
+        levels = per_element_levels("lod", lod, a.shape[:-1]) + s.sampler.base_level
+        s.lookups += i.size
+        return fetch_texels(s.texture, 0, levels, i, j).reshape(a.shape[:-1] + (4,))
     d = _level(s, lod)
     w, h = s.texture.sizes[d]
-    i, j = a[..., 0].astype(np.int64) + offset[0], a[..., 1].astype(np.int64) + offset[1]
     inside = (i >= 0) & (i < w) & (j >= 0) & (j < h)
     rows = s.texture.offsets[d] + np.where(inside, j * w + i, 0)
     s.lookups += inside.size
     return np.where(inside[..., None], s.texture.data[rows], np.float32(0)).astype(np.float32)
 
 
+@other_targets
 def textureSize(s, lod) -> np.ndarray:  # noqa: N802
     """GLSL textureSize(): (width, height) int32 of level base + lod (cube: (S, S))."""
     _check_sampler(s)
