@@ -16,7 +16,10 @@ import numpy as np
 from .. import glsl as _glsl
 from ..glsl._trace import Traced, Unsupported
 from ..texture import lookup as _lookup
+from ..texture import gather as _gather
+from ..texture import query as _query
 from ..texture.masked import texture_where
+from ..texture.targets import TargetSampler
 from ..texture.shadow import depth_mode_vec4, texture_shadow
 
 # While softgl.compile traces a shader, per-fragment values are symbolic (Traced, with no
@@ -337,40 +340,52 @@ def _broadcast(x, n):
     return np.broadcast_to(x, (n,) + x.shape[1:]) if x.shape[0] != n else x
 
 
-def texture(m, lanes, function, sampler, coords, extra=(), offset=None, bias=None):
-    """``function(sampler, coords, *extra, offset=, bias=)`` where mask ``m`` holds, (N, 4).
+def texture(m, lanes, function, sampler, coords, extra=(), offset=None, bias=None, comp=None):
+    """``function(sampler, coords, *extra, offset=, bias=, comp=)`` where mask ``m`` holds, (N, 4).
 
     Implicit-LOD lookups under a partial mask take their derivatives over the whole quad
     arrays first, then sample the active invocations alone (as ``texture()`` would there).
     """
-    fn = getattr(_lookup, function)
-    if function.startswith("texelFetch"):       # the level is one int for the whole call
-        levels = np.unique(np.asarray(extra[0]))
-        if _traced(extra[0]) or levels.size != 1:
+    fn = getattr(_lookup, function, None) or getattr(_gather, function)
+    if function.startswith("texelFetch"):       # one int level for the call, else one per invocation
+        levels = None if _traced(extra[0]) else np.unique(np.asarray(extra[0]))
+        if levels is not None and levels.size == 1:
+            extra = (int(levels[0]),)
+        elif _traced(m, coords, *extra):
             raise Unsupported("texelFetch with a level that differs per invocation")
-        extra = (int(levels[0]),)
     traced = _traced(m, coords, bias, *extra)
+    if traced and (isinstance(sampler, TargetSampler) or fn.__module__ != _lookup.__name__):
+        raise Unsupported(f"{function}() on a {type(sampler).__name__} in the compiler")
     if not traced:
         coords = _broadcast(coords, lanes)
         extra = [e if isinstance(e, int) else _broadcast(e, lanes) for e in extra]
         bias = None if bias is None else _broadcast(bias, lanes)
-    fixed = {k: v for k, v in (("offset", offset), ("bias", bias)) if v is not None}
+    fixed = {k: v for k, v in (("offset", offset), ("bias", bias), ("comp", comp)) if v is not None}
     implicit = function in ("texture", "textureOffset") and (traced or _glsl.in_fragment_stage())
+    zero = np.zeros((lanes, 4), getattr(sampler, "result_dtype", np.float32))
     if m is True:
         return fn(sampler, coords, *extra, **fixed)
     if m is False:
-        return fn(sampler, coords, *extra, **fixed) if traced else np.zeros((lanes, 4), np.float32)
-    if implicit and function == "texture" and not fixed:
+        return fn(sampler, coords, *extra, **fixed) if traced else zero
+    if implicit and function == "texture" and not fixed and not isinstance(sampler, TargetSampler):
         return texture_where(sampler, coords, m[..., 0] if traced else _broadcast(m, lanes))
     if traced or implicit:              # an implicit LOD needs the whole quads: all, then merge
         full = fn(sampler, coords, *extra, **fixed)
-        return full if traced else merge(m, full, np.zeros((lanes, 4), np.float32))
-    out = np.zeros((lanes, 4), np.float32)
+        return full if traced else merge(m, full, zero)
+    out = zero
     idx = np.flatnonzero(_broadcast(m, lanes))
     if idx.size:
         at = {k: (v[idx] if k == "bias" else v) for k, v in fixed.items()}
         out[idx] = fn(sampler, coords[idx], *[e if isinstance(e, int) else e[idx] for e in extra], **at)
     return out
+
+
+def texture_query_lod(m, lanes, sampler, coords):
+    """textureQueryLod(sampler, P) (softgl.texture.query): (N, 2), from the whole quads."""
+    if _traced(m, coords):
+        raise Unsupported("textureQueryLod() in the compiler")
+    out = _query.textureQueryLod(sampler, _broadcast(coords, lanes))
+    return merge(m, out, np.zeros_like(out)) if m is not True else out
 
 
 def shadow(m, lanes, sampler, coords, bias=None, lod=None, legacy=False):
@@ -389,7 +404,7 @@ def shadow(m, lanes, sampler, coords, bias=None, lod=None, legacy=False):
 def texture_size(sampler, lod):
     """textureSize(sampler, lod) as a uniform ivec2 (1, 2) (§8.9.1)."""
     lod = int(np.asarray(lod).reshape(-1)[0])
-    return np.asarray(_lookup.textureSize(sampler, lod), np.int32).reshape(1, -1)[:, :2]
+    return np.asarray(_lookup.textureSize(sampler, lod), np.int32).reshape(1, -1)
 
 
 def texture_levels(sampler):

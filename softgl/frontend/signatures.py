@@ -226,6 +226,118 @@ float texture(sampler1DShadow, vec3, float)
 vec4 ftransform()
 """
 
+#: the texture functions of the further targets: "g" expands to the float, int and uint
+#: samplers ("", "i", "u") with gvec4 their vec4, ivec4, uvec4 result (GLSL 4.60 §8.9)
+_GTEXTURE = """
+gvec4 texture(gsampler3D, vec3)
+gvec4 texture(gsampler3D, vec3, float)
+gvec4 textureLod(gsampler3D, vec3, float)
+gvec4 textureGrad(gsampler3D, vec3, vec3, vec3)
+gvec4 textureOffset(gsampler3D, vec3, ivec3)
+gvec4 textureOffset(gsampler3D, vec3, ivec3, float)
+gvec4 textureLodOffset(gsampler3D, vec3, float, ivec3)
+gvec4 textureGradOffset(gsampler3D, vec3, vec3, vec3, ivec3)
+gvec4 textureProj(gsampler3D, vec4)
+gvec4 textureProj(gsampler3D, vec4, float)
+gvec4 textureProjLod(gsampler3D, vec4, float)
+gvec4 textureProjGrad(gsampler3D, vec4, vec3, vec3)
+gvec4 texelFetch(gsampler3D, ivec3, int)
+gvec4 texelFetchOffset(gsampler3D, ivec3, int, ivec3)
+ivec3 textureSize(gsampler3D, int)
+int textureQueryLevels(gsampler3D)
+vec2 textureQueryLod(gsampler3D, vec3)
+gvec4 texture(gsampler2DArray, vec3)
+gvec4 texture(gsampler2DArray, vec3, float)
+gvec4 textureLod(gsampler2DArray, vec3, float)
+gvec4 textureGrad(gsampler2DArray, vec3, vec2, vec2)
+gvec4 textureOffset(gsampler2DArray, vec3, ivec2)
+gvec4 textureOffset(gsampler2DArray, vec3, ivec2, float)
+gvec4 textureLodOffset(gsampler2DArray, vec3, float, ivec2)
+gvec4 textureGradOffset(gsampler2DArray, vec3, vec2, vec2, ivec2)
+gvec4 texelFetch(gsampler2DArray, ivec3, int)
+gvec4 texelFetchOffset(gsampler2DArray, ivec3, int, ivec2)
+ivec3 textureSize(gsampler2DArray, int)
+int textureQueryLevels(gsampler2DArray)
+vec2 textureQueryLod(gsampler2DArray, vec2)
+gvec4 textureGather(gsampler2DArray, vec3)
+gvec4 textureGather(gsampler2DArray, vec3, int)
+gvec4 textureGatherOffset(gsampler2DArray, vec3, ivec2)
+gvec4 textureGatherOffset(gsampler2DArray, vec3, ivec2, int)
+gvec4 texture(gsamplerCubeArray, vec4)
+gvec4 texture(gsamplerCubeArray, vec4, float)
+gvec4 textureLod(gsamplerCubeArray, vec4, float)
+gvec4 textureGrad(gsamplerCubeArray, vec4, vec3, vec3)
+ivec3 textureSize(gsamplerCubeArray, int)
+int textureQueryLevels(gsamplerCubeArray)
+vec2 textureQueryLod(gsamplerCubeArray, vec3)
+gvec4 textureGather(gsamplerCubeArray, vec4)
+gvec4 textureGather(gsamplerCubeArray, vec4, int)
+gvec4 textureGather(gsampler2D, vec2)
+gvec4 textureGather(gsampler2D, vec2, int)
+gvec4 textureGatherOffset(gsampler2D, vec2, ivec2)
+gvec4 textureGatherOffset(gsampler2D, vec2, ivec2, int)
+gvec4 textureGather(gsamplerCube, vec3)
+gvec4 textureGather(gsamplerCube, vec3, int)
+vec2 textureQueryLod(gsampler2D, vec2)
+vec2 textureQueryLod(gsamplerCube, vec3)
+"""
+#: integer 2D and cube samplers: sampler2D's / samplerCube's functions (the float ones are above)
+_INTEGER_TEXTURE = """
+gvec4 texture(gsampler2D, vec2)
+gvec4 texture(gsampler2D, vec2, float)
+gvec4 textureLod(gsampler2D, vec2, float)
+gvec4 textureGrad(gsampler2D, vec2, vec2, vec2)
+gvec4 textureOffset(gsampler2D, vec2, ivec2)
+gvec4 textureOffset(gsampler2D, vec2, ivec2, float)
+gvec4 textureLodOffset(gsampler2D, vec2, float, ivec2)
+gvec4 textureGradOffset(gsampler2D, vec2, vec2, vec2, ivec2)
+gvec4 textureProj(gsampler2D, vec3)
+gvec4 textureProj(gsampler2D, vec4)
+gvec4 textureProjLod(gsampler2D, vec3, float)
+gvec4 textureProjLod(gsampler2D, vec4, float)
+gvec4 texelFetch(gsampler2D, ivec2, int)
+gvec4 texelFetchOffset(gsampler2D, ivec2, int, ivec2)
+ivec2 textureSize(gsampler2D, int)
+int textureQueryLevels(gsampler2D)
+gvec4 texture(gsamplerCube, vec3)
+gvec4 texture(gsamplerCube, vec3, float)
+gvec4 textureLod(gsamplerCube, vec3, float)
+gvec4 textureGrad(gsamplerCube, vec3, vec3, vec3)
+ivec2 textureSize(gsamplerCube, int)
+int textureQueryLevels(gsamplerCube)
+"""
+#: depth-comparison lookups beyond sampler2DShadow's texture / textureLod / textureProj
+_SHADOW = """
+float texture(samplerCubeShadow, vec4)
+float texture(samplerCubeShadow, vec4, float)
+float texture(sampler2DArrayShadow, vec4)
+vec4 textureGather(sampler2DShadow, vec2, float)
+vec4 textureGather(samplerCubeShadow, vec3, float)
+vec4 textureGather(sampler2DArrayShadow, vec3, float)
+ivec2 textureSize(sampler2DShadow, int)
+ivec2 textureSize(samplerCubeShadow, int)
+ivec3 textureSize(sampler2DArrayShadow, int)
+int textureQueryLevels(sampler2DShadow)
+int textureQueryLevels(samplerCubeShadow)
+int textureQueryLevels(sampler2DArrayShadow)
+vec2 textureQueryLod(sampler2DShadow, vec2)
+vec2 textureQueryLod(samplerCubeShadow, vec3)
+vec4 texture3D(sampler3D, vec3)
+vec4 texture3D(sampler3D, vec3, float)
+vec4 texture3DLod(sampler3D, vec3, float)
+vec4 texture3DProj(sampler3D, vec4)
+vec4 texture3DProj(sampler3D, vec4, float)
+vec4 texture3DProjLod(sampler3D, vec4, float)
+"""
+
+
+def _sampler_lines(table: str, prefixes) -> list:
+    """The lines of ``table`` for each sampler prefix ("", "i", "u"): gsampler -> prefix +
+    sampler, gvec4 -> prefix + vec4."""
+    return [line.replace("gsampler", p + "sampler").replace("gvec4", p + "vec4")
+            for p in prefixes for line in table.strip().splitlines()]
+
+
 _GENERIC = {"genType": "float", "genIType": "int", "genUType": "uint", "genBType": "bool",
             "vec": "float", "ivec": "int", "uvec": "uint", "bvec": "bool"}
 _MATRICES = [(c, r) for c in (2, 3, 4) for r in (2, 3, 4)]
@@ -288,7 +400,9 @@ def _expand(line: str):
 
 def _build() -> dict:
     table: dict[str, list] = {}
-    for line in _TABLE.strip().splitlines():
+    lines = (_TABLE.strip().splitlines() + _sampler_lines(_GTEXTURE, ("", "i", "u"))
+             + _sampler_lines(_INTEGER_TEXTURE, ("i", "u")) + _SHADOW.strip().splitlines())
+    for line in lines:
         for sig in _expand(line):
             table.setdefault(sig.name, []).append(sig)
     return table

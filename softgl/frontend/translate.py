@@ -45,7 +45,17 @@ _TEXTURE = {
     "texture1DProj": ("texture", True, False), "shadow1D": ("texture", False, False),
     "shadow1DProj": ("texture", True, False), "shadow1DLod": ("textureLod", False, False),
     "shadow2DLod": ("textureLod", False, False), "shadow2DProjLod": ("textureLod", True, False),
+    "texture3D": ("texture", False, False), "texture3DLod": ("textureLod", False, False),
+    "texture3DProj": ("texture", True, False), "texture3DProjLod": ("textureLod", True, False),
+    "textureGather": ("textureGather", False, False), "textureGatherOffset": ("textureGatherOffset", False, True),
 }
+#: the coordinate texture() takes on each sampler type (an integer sampler's is its float twin's)
+_COORDINATES = {"sampler2D": "vec2", "samplerCube": "vec3", "sampler2DShadow": "vec3",
+                "sampler1D": "float", "sampler1DShadow": "vec3", "sampler3D": "vec3",
+                "sampler2DArray": "vec3", "samplerCubeArray": "vec4", "samplerCubeShadow": "vec4",
+                "sampler2DArrayShadow": "vec4"}
+#: the texel-space width a projective lookup divides down to
+_PROJECTED = {"sampler3D": 3}
 _DERIVATIVES = {"dFdx", "dFdy", "fwidth", "dFdxFine", "dFdyFine", "dFdxCoarse", "dFdyCoarse",
                 "fwidthFine", "fwidthCoarse"}
 _PYTHON_NAMES = {"not": "not_"}
@@ -1078,7 +1088,7 @@ class Translator:
     def call_builtin(self, e, args):
         name = e.callee
         types = [t for _, t in args]
-        if name in _TEXTURE or name in ("textureSize", "textureQueryLevels"):
+        if name in _TEXTURE or name in ("textureSize", "textureQueryLevels", "textureQueryLod"):
             return self.call_texture(e, args)
         sig = self.overload(e, BUILTINS[name], types, repr)
         codes = [self.coerce(c, t, p, a, "argument") if not o else c
@@ -1124,8 +1134,7 @@ class Translator:
         if not args or not args[0][1].is_sampler:
             self.error(f"{name}() needs a sampler as its first argument", e)
         st = args[0][1]
-        wants = {"sampler2D": "vec2", "samplerCube": "vec3", "sampler2DShadow": "vec3",
-                 "sampler1D": "float", "sampler1DShadow": "vec3"}.get(st.name)
+        wants = _COORDINATES.get(st.name[1:] if st.name[0] in "iu" else st.name)
         if wants is None:
             self.unsupported(f"texture lookups on {st.name}", e)
         types = [t for _, t in args]
@@ -1137,6 +1146,10 @@ class Translator:
             return f"_rt.texture_size({codes[0]}, {codes[1]})", sig.ret
         if name == "textureQueryLevels":
             return f"_rt.texture_levels({codes[0]})", sig.ret
+        if name == "textureQueryLod":
+            if self.stage != "fragment":
+                self.error("textureQueryLod() is only available in fragment shaders", e)
+            return f"_rt.texture_query_lod({self.mask}, G._n, {codes[0]}, {codes[1]})", sig.ret
         lookup, projective, offset = _TEXTURE[name]
         coords, extra, keywords = codes[1], codes[2:], ""
         if st.name.startswith("sampler1D"):     # a 1D texture is 2D one texel high: (s, 0.5)
@@ -1148,6 +1161,9 @@ class Translator:
             s_, ref = (coords, None) if n == 1 else (f"{coords}[:, 0:1]", f"{coords}[:, 2:3]")
             coords = f"_rt.vector(np.float32, {2 if ref is None else 3}, {s_}, {half}{', ' + ref if ref else ''})"
             projective = False
+        if st.name.endswith("Shadow") and lookup == "textureGather":    # refZ is the third argument
+            return (f"_rt.texture({self.mask}, G._n, 'textureGather', {codes[0]}, {coords}, "
+                    f"({extra[0]},))"), sig.ret
         if st.name.endswith("Shadow"):     # depth comparison (§8.9.2); shadow*D* give a vec4
             if projective:
                 coords = f"({coords}[:, 0:3] / {coords}[:, 3:4])"
@@ -1155,16 +1171,23 @@ class Translator:
             arg = f", {level}={extra[0]}" if extra else ""
             return (f"_rt.shadow({self.mask}, G._n, {codes[0]}, {coords}{arg}, "
                     f"legacy={name.startswith('shadow')})"), sig.ret
-        if projective:
-            w = 2 if sig.params[1].shape == (3,) else 3
-            coords = f"({coords}[:, 0:2] / {coords}[:, {w}:{w + 1}])"
+        if projective:                      # divide by the last component (§8.9.2)
+            w, q = _PROJECTED.get(st.name[1:] if st.name[0] in "iu" else st.name, 2), sig.params[1].size - 1
+            coords = f"({coords}[:, 0:{w}] / {coords}[:, {q}:{q + 1}])"
         if offset:                          # a constant expression (§8.9.2): a Python tuple
-            k = sig.params.index(GType("int", (2,)), 2)
+            k = next(i for i in range(2, len(sig.params)) if sig.params[i].base == "int" and sig.params[i].shape)
+            size = sig.params[k].size
             value = [self.fold(c) for c in getattr(e.args[k], "args", [])]
-            if len(value) != 2 or any(not isinstance(v, int) for v in value):
-                self.error(f"the offset of {name}() must be a constant ivec2 expression", e.args[k])
+            if len(value) != size or any(not isinstance(v, int) for v in value):
+                self.error(f"the offset of {name}() must be a constant ivec{size} expression", e.args[k])
             keywords += f", offset={tuple(value)}"
             extra = extra[:k - 2] + extra[k - 1:]
+        if lookup in ("textureGather", "textureGatherOffset") and extra:     # a constant comp (§8.9.4)
+            comp = self.fold(e.args[-1])
+            if isinstance(comp, bool) or not isinstance(comp, int) or not 0 <= comp <= 3:
+                self.error(f"the comp argument of {name}() must be a constant int 0..3", e.args[-1])
+            keywords += f", comp={comp}"
+            extra = []
         if lookup in ("texture", "textureOffset") and extra:
             keywords += f", bias={extra.pop()}"
         return (f"_rt.texture({self.mask}, G._n, {lookup!r}, {codes[0]}, {coords}, "

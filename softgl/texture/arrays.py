@@ -16,6 +16,7 @@ import numpy as np
 from . import lookup as _lookup
 from .binding import sampler2D, samplerCube
 from .fetch import fetch_texels
+from .query import textureQueryLod
 from .sampler import Sampler
 from .targets import (TargetSampler, array_layer, coordinates, implicit_derivatives,
                       integer_coordinates, level_of, per_element_levels)
@@ -147,6 +148,18 @@ class _LayeredSampler(TargetSampler):
 
     def textureQueryLevels(self):  # noqa: N802
         return int(self.last_level - self.sampler.base_level + 1)
+
+    def textureQueryLod(self, P):  # noqa: N802
+        """textureQueryLod on the coordinates without the layer: every layer's is the same."""
+        return textureQueryLod(self.layers[0], P)
+
+    def textureGather(self, P, comp=0, offset=(0, 0)):  # noqa: N802
+        """textureGather of each lookup's layer (softgl.texture.gather)."""
+        from .gather import component, gather
+
+        comp = component(self, comp)
+        batch, st, layer = self._split("P", P)
+        return self._each_layer(batch, layer, lambda s, idx: gather(s, st[idx], comp, offset))
 
 
 class sampler2DArray(_LayeredSampler):  # noqa: N801  (GLSL's name)

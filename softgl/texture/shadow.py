@@ -1,25 +1,66 @@
-"""Depth textures with comparison: GLSL's ``sampler2DShadow`` (GL 4.6 §8.23.1, GLSL §8.9).
+"""Depth textures with comparison: ``sampler2DShadow``, ``samplerCubeShadow``,
+``sampler2DArrayShadow`` and ``sampler1DShadow`` (GL 4.6 §8.23.1, GLSL 4.60 §8.9).
 
 A lookup compares a reference value r (the coordinate's last component, clamped to
-[0, 1] for a depth texture, §8.23.1) with the texel's depth D_t by the sampler's compare
-function; the result is 1.0 where ``r <func> D_t`` holds, else 0.0. With NEAREST filtering
-that is one texel's comparison, exactly. GL filters the comparisons of the LINEAR taps
-(an implementation-defined weighting); softgl does not implement that and says so.
+[0, 1] for a depth texture, §8.23.1) with each texel's depth D_t by the sampler's
+compare function: 1.0 where ``r <func> D_t`` holds, else 0.0. GL lets the
+implementation filter these results; softgl does what llvmpipe does: each tap of the
+filter compares, then the results are weighted as the colours would be. NEAREST gives
+one texel's comparison; LINEAR the bilinear blend (eq. 8.11) of the four comparisons
+of its footprint (``softgl.texture.footprint``: wrap modes, border depth, seamless cube
+edges; a cube-corner tap is the mean of the other three comparisons); mipmapped filters
+blend the results of two levels as §8.14.3 blends texels. The level of detail is that
+of the colour lookup (``query.lambda_of``), without anisotropy. Lookups run in numpy.
+
+A cube map's direction is P.xyz and r = P.w; a 2D array's layer is P.z (the layer rule
+of softgl.texture.arrays) and r = P.w.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ..enums import COMPARE_FUNCS, LINEAR, NEAREST, NEAREST_MIPMAP_NEAREST, compare_func_code
-from .binding import sampler2D
-from .lookup import texture, textureLod
+from ..enums import COMPARE_FUNCS, compare_func_code
+from . import footprint
+from . import lod as _lod
+from .arrays import sampler2DArray
+from .binding import sampler2D, samplerCube
+from .query import lambda_of
+from .targets import coordinates
 
-_COMPARE = (lambda r, d: np.zeros_like(r, bool), np.less, np.equal, np.less_equal, np.greater,
-            np.not_equal, np.greater_equal, lambda r, d: np.ones_like(r, bool))
+F32 = np.float32
+_COMPARE = (lambda r, d: np.zeros(np.broadcast_shapes(r.shape, d.shape), bool), np.less, np.equal,
+            np.less_equal, np.greater, np.not_equal, np.greater_equal,
+            lambda r, d: np.ones(np.broadcast_shapes(r.shape, d.shape), bool))
 _DEPTH_MODES = ("luminance", "intensity", "alpha", "red")
 
 
-class sampler2DShadow(sampler2D):  # noqa: N801  (GLSL's name)
+class _Compare:
+    """The compare state of a depth sampler (TEXTURE_COMPARE_FUNC; DEPTH_TEXTURE_MODE)."""
+
+    def _compare_state(self, compare_func, depth_mode):
+        self.compare = compare_func_code("compare_func", compare_func)
+        if depth_mode not in _DEPTH_MODES:
+            raise ValueError(f"depth_mode: expected one of {', '.join(_DEPTH_MODES)}, got {depth_mode!r}")
+        self.depth_mode = depth_mode
+
+    def compare_depths(self, ref: np.ndarray, depth: np.ndarray) -> np.ndarray:
+        """1.0 where ``ref <func> depth`` (ref (n,) broadcasting against depth (..., n)), float32."""
+        return _COMPARE[self.compare](ref, depth).astype(F32)
+
+    @staticmethod
+    def reference(ref, batch) -> np.ndarray:
+        """clamp(ref, 0, 1) (§8.23.1) broadcast to ``batch``, float32."""
+        a = np.asarray(ref, F32)
+        if a.ndim and a.shape[-1] == 1 and a.shape[:-1] == tuple(batch):
+            a = a[..., 0]
+        return np.clip(np.broadcast_to(a, batch), F32(0), F32(1))
+
+    def __repr__(self):
+        return (f"{type(self).__name__}({self.texture!r}, compare {COMPARE_FUNCS[self.compare]}, "
+                f"lookups={self.lookups})")
+
+
+class sampler2DShadow(_Compare, sampler2D):  # noqa: N801  (GLSL's name)
     """A one-channel depth Texture2D with its Sampler and compare function (default
     "lequal", GL's TEXTURE_COMPARE_FUNC), as a GLSL ``sampler2DShadow`` uniform.
 
@@ -30,34 +71,88 @@ class sampler2DShadow(sampler2D):  # noqa: N801  (GLSL's name)
 
     def __init__(self, texture, sampler=None, compare_func="lequal", depth_mode="luminance"):
         super().__init__(texture, sampler)
-        if self.sampler.min_filter not in (NEAREST, NEAREST_MIPMAP_NEAREST) or self.sampler.mag_filter == LINEAR:
-            raise NotImplementedError("sampler2DShadow: filtered depth comparison (LINEAR taps); "
-                                      "use NEAREST or NEAREST_MIPMAP_NEAREST filters")
-        self.compare = compare_func_code("compare_func", compare_func)
-        if depth_mode not in _DEPTH_MODES:
-            raise ValueError(f"depth_mode: expected one of {', '.join(_DEPTH_MODES)}, got {depth_mode!r}")
-        self.depth_mode = depth_mode
-
-    def __repr__(self):
-        return (f"sampler2DShadow({self.texture!r}, compare {COMPARE_FUNCS[self.compare]}, "
-                f"lookups={self.lookups})")
+        self._compare_state(compare_func, depth_mode)
 
 
-def texture_shadow(s: sampler2DShadow, P, bias=None, lod=None) -> np.ndarray:
-    """``texture(sampler2DShadow, vec3 P [, bias])`` (or ``textureLod`` with ``lod``):
-    (..., 1) float32, 1.0 where ``clamp(P.z, 0, 1) <func> D_t``."""
-    if not isinstance(s, sampler2DShadow):
-        raise TypeError(f"s: expected a sampler2DShadow, got {type(s).__name__}")
-    P = np.asarray(P, np.float32)
-    if P.ndim == 0 or P.shape[-1] != 3:
-        raise ValueError(f"P: expected shape (..., 3) (s, t, reference), got {P.shape}")
-    st = P[..., :2]
-    depth = (texture(s, st, bias) if lod is None else textureLod(s, st, lod))[..., :1]
-    ref = np.clip(P[..., 2:3], 0.0, 1.0)
-    return _COMPARE[s.compare](ref, depth).astype(np.float32)
+class samplerCubeShadow(_Compare, samplerCube):  # noqa: N801
+    """A one-channel depth TextureCube with its compare state, as a GLSL ``samplerCubeShadow``."""
+
+    def __init__(self, texture, sampler=None, compare_func="lequal", depth_mode="luminance"):
+        super().__init__(texture, sampler)
+        self._compare_state(compare_func, depth_mode)
 
 
-def depth_mode_vec4(s: sampler2DShadow, r) -> np.ndarray:
+class sampler2DArrayShadow(_Compare, sampler2DArray):  # noqa: N801
+    """A one-channel depth Texture2DArray with its compare state, as a GLSL
+    ``sampler2DArrayShadow``: each layer is a sampler2DShadow."""
+
+    def __init__(self, texture, sampler=None, compare_func="lequal", depth_mode="luminance"):
+        self._compare_state(compare_func, depth_mode)
+        self.layer_sampler = lambda t, smp: sampler2DShadow(t, smp, compare_func, depth_mode)
+        super().__init__(texture, sampler)
+
+    # GLSL's other sampler2DArrayShadow functions (textureGrad, textureOffset) are not here
+    textureLod = textureGrad = textureOffset = textureLodOffset = textureGradOffset = None
+    texelFetch = texelFetchOffset = None
+
+    def texture(self, P, bias=None):
+        return texture_shadow(self, P, bias)
+
+    def textureGather(self, P, ref, offset=(0, 0)):  # noqa: N802
+        from .gather import gather
+        batch, st, layer = self._split("P", coordinates("P", P, 3, "sampler2DArrayShadow"))
+        refs = self.reference(ref, batch).reshape(-1)
+        return self._each_layer(batch, layer, lambda s, idx: gather(s, st[idx], refs[idx], offset))
+
+
+def _filtered_compare(s, coords, ref, lod=None, grads=None, bias=None, offset=(0, 0)) -> np.ndarray:
+    """The filtered comparisons (n,) of flat coordinates on a sampler2DShadow / samplerCubeShadow."""
+    tex, smp = s.texture, s.sampler
+    face, ss, tt, lam = lambda_of(s, coords, lod, grads, bias)
+    linear, d1, d2, frac = _lod.mip_plan(lam, smp, s.last_level)
+    border = np.asarray(tex.format.decode_border(smp.border_color), F32)
+
+    def level(d):
+        rows, alpha, beta = footprint.linear_rows(tex, smp, face, d, ss, tt, offset)
+        taps = s.compare_depths(ref, footprint.values(tex, rows, border)[..., 0])[..., None]
+        blended = footprint.bilinear(footprint.fill_corners(taps, rows), alpha, beta)[:, 0]
+        near = s.compare_depths(ref, footprint.values(tex, footprint.nearest_rows(
+            tex, smp, face, d, ss, tt, offset), border)[..., 0])
+        return np.where(linear, blended, near)
+    r1, r2 = level(d1), level(d2)
+    s.lookups += len(coords)
+    return np.where(d1 == d2, r1, (F32(1) - frac) * r1 + frac * r2).astype(F32)
+
+
+def texture_shadow(s, P, bias=None, lod=None) -> np.ndarray:
+    """``texture(sampler*Shadow, P [, bias])`` (or ``textureLod`` with ``lod``): (..., 1)
+    float32, the filtered comparisons of clamp(r, 0, 1) with the texels (module docstring).
+    P is (s, t, r) on a sampler2DShadow / sampler1DShadow, (x, y, z, r) on a
+    samplerCubeShadow, (s, t, layer, r) on a sampler2DArrayShadow."""
+    if not isinstance(s, _Compare):
+        raise TypeError(f"s: expected a shadow sampler, got {type(s).__name__}")
+    width = 3 if isinstance(s, sampler2DShadow) else 4
+    P = np.asarray(P, F32)
+    if P.ndim == 0 or P.shape[-1] != width:
+        raise ValueError(f"P: expected shape (..., {width}) (coordinates, reference) for a "
+                         f"{type(s).__name__}, got {P.shape}")
+    batch = P.shape[:-1]
+    flat = P.reshape(-1, width)
+    ref = s.reference(flat[:, -1], (len(flat),))
+    lods = None if lod is None else np.broadcast_to(np.asarray(lod, F32).reshape(-1), (len(flat),))
+    biases = None if bias is None else np.broadcast_to(np.asarray(bias, F32).reshape(-1), (len(flat),))
+    if isinstance(s, sampler2DArrayShadow):
+        _, st, layer = s._split("P", P[..., :3])
+
+        def run(layer_sampler, idx):
+            pick = (lambda a: None if a is None else a[idx])
+            return _filtered_compare(layer_sampler, st[idx], ref[idx], pick(lods), None, pick(biases))[:, None]
+        return s._each_layer(batch, layer, run, width=1)
+    out = _filtered_compare(s, flat[:, :-1], ref, lods, None, biases)
+    return out.reshape(batch + (1,))
+
+
+def depth_mode_vec4(s, r) -> np.ndarray:
     """The vec4 a compatibility ``shadow2D`` returns for comparison results r (..., 1)."""
     zero, one = np.zeros_like(r), np.ones_like(r)
     parts = {"luminance": (r, r, r, one), "intensity": (r, r, r, r), "alpha": (zero, zero, zero, r),
