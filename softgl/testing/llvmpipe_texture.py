@@ -10,8 +10,8 @@ import functools
 
 import numpy as np
 
-from .llvmpipe import (GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_SEAMLESS, gl_functions,
-                       apply_sampler_state)
+from .llvmpipe import (_BORDER_COLOR, GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_SEAMLESS,
+                       apply_sampler_state, gl_functions)
 
 GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515
 _GL_RGBA, _GL_FLOAT, _GL_UNSIGNED_BYTE = 0x1908, 0x1406, 0x1401
@@ -43,7 +43,7 @@ def _program(ctx, kind, call, dim, ddim, out):
     return ctx.program(vertex_shader=source, varyings=["out_c"])
 
 
-def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call, out="f"):
+def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call, out="f", after_state=None):
     n, dim = p.shape
     dx = np.zeros_like(p) if dx is None else np.asarray(dx, np.float32)
     dy = np.zeros_like(p) if dy is None else np.asarray(dy, np.float32)
@@ -60,6 +60,8 @@ def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call, out="f"):
     buf = ctx.buffer(reserve=n * 16)
     tex.use(0)
     apply_sampler_state(target, smp)
+    if after_state is not None:
+        after_state()
     import moderngl
     vao.transform(buf, mode=moderngl.POINTS, vertices=n)
     result = np.frombuffer(buf.read(), _OUTS[out][1]).reshape(n, 4).copy()
@@ -174,7 +176,8 @@ def _raw():
     return {"gen": fn(b"glGenTextures", i, p), "delete": fn(b"glDeleteTextures", i, p),
             "bind": fn(b"glBindTexture", u, u), "active": fn(b"glActiveTexture", u),
             "image2d": fn(b"glTexImage2D", u, i, i, i, i, i, u, u, p),
-            "image3d": fn(b"glTexImage3D", u, i, i, i, i, i, i, u, u, p)}
+            "image3d": fn(b"glTexImage3D", u, i, i, i, i, i, i, u, u, p),
+            "Iiv": fn(b"glTexParameterIiv", u, u, p), "Iuiv": fn(b"glTexParameterIuiv", u, u, p)}
 
 
 class RawTexture:
@@ -228,8 +231,14 @@ def sample_target(ctx, kind, target, levels, smp, p, lod=None, dx=None, dy=None,
     samplers (``texels`` "i" / "u")."""
     tex = RawTexture(target, levels, texels, compare)
     (ctx.enable_direct if seamless else ctx.disable_direct)(GL_TEXTURE_CUBE_MAP_SEAMLESS)
+
+    def integer_border():          # an integer texture's border colour is glTexParameterI*v's
+        border = np.array([int(c) for c in smp.border_color], np.int64).astype(
+            np.int32 if texels == "i" else np.uint32)
+        _raw()["Iiv" if texels == "i" else "Iuiv"](target, _BORDER_COLOR, border.ctypes.data)
     try:
         out = texels if texels in ("i", "u") else "f"
-        return _run(ctx, kind, tex, target, smp, np.asarray(p, np.float32), lod, dx, dy, call, out)
+        return _run(ctx, kind, tex, target, smp, np.asarray(p, np.float32), lod, dx, dy, call, out,
+                    integer_border if out != "f" else None)
     finally:
         tex.release()

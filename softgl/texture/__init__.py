@@ -9,6 +9,8 @@ from .gather import textureGather, textureGatherOffset
 from .lookup import (texelFetch, texelFetchOffset, texture, textureGrad, textureGradOffset, textureLod,
                      textureLodOffset, textureOffset, textureProj, textureProjGrad, textureProjLod,
                      textureQueryLevels, textureSize)
+from .integer import (IntegerTexture, isampler2D, isampler2DArray, isampler3D, isamplerCube, usampler2D,
+                      usampler2DArray, usampler3D, usamplerCube)
 from .masked import texture_where
 from .sampler import Sampler
 from .query import textureQueryLod
@@ -23,4 +25,5 @@ __all__ = ["Texture2D", "TextureCube", "Sampler", "sampler2D", "samplerCube", "t
            "textureLodOffset", "textureGradOffset", "texture_where", "sampler2DShadow", "texture_shadow", "sampler1D", "sampler1DShadow", "verify",
            "Texture3D", "sampler3D", "Texture2DArray", "TextureCubeArray", "sampler2DArray",
            "samplerCubeArray", "samplerCubeShadow", "sampler2DArrayShadow", "textureGather",
-           "textureGatherOffset", "textureQueryLod"]
+           "textureGatherOffset", "textureQueryLod", "IntegerTexture", "isampler2D", "usampler2D",
+           "isampler3D", "usampler3D", "isampler2DArray", "usampler2DArray", "isamplerCube", "usamplerCube"]
