@@ -242,3 +242,35 @@ def sample_target(ctx, kind, target, levels, smp, p, lod=None, dx=None, dy=None,
                     integer_border if out != "f" else None)
     finally:
         tex.release()
+
+
+_QUAD_VS = "#version 450\nin vec4 a_pos;\nvoid main() { gl_Position = a_pos; }\n"
+QUAD = np.array([[-1, -1, 0, 1], [1, -1, 0, 1], [-1, 1, 0, 1], [1, 1, 0, 1]], np.float32)
+
+
+def render_fragment(ctx, fragment: str, size, textures: dict) -> np.ndarray:
+    """Draw a full-viewport quad of (W, H) ``size`` with GLSL ``fragment`` (vertex shader:
+    ``in vec4 a_pos`` passed through) into RGBA32F; ``textures`` maps each sampler uniform
+    to (RawTexture, softgl Sampler). Returns (H, W, 4) float32, row 0 at the bottom."""
+    import moderngl
+
+    w, h = size
+    prog = ctx.program(vertex_shader=_QUAD_VS, fragment_shader=fragment)
+    fbo = ctx.framebuffer(color_attachments=[ctx.texture((w, h), 4, dtype="f4")])
+    vbo = ctx.buffer(QUAD.tobytes())
+    vao = ctx.vertex_array(prog, [(vbo, "4f", "a_pos")])
+    for unit, (name, (tex, smp)) in enumerate(textures.items()):
+        tex.use(unit)
+        apply_sampler_state(tex.target, smp)
+        if name in prog:
+            prog[name].value = unit
+    ctx.enable_direct(GL_TEXTURE_CUBE_MAP_SEAMLESS)
+    fbo.use()
+    ctx.viewport = (0, 0, w, h)
+    fbo.clear()
+    vao.render(moderngl.TRIANGLE_STRIP)
+    ctx.finish()
+    out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(h, w, 4).copy()
+    for obj in (vao, vbo, fbo, prog):
+        obj.release()
+    return out
