@@ -21,7 +21,8 @@ from .. import raster
 from ..frontend.errors import GLSLError
 from ..frontend.program import GLSLProgram, sampler_names, uniform_type
 from ..frontend.translate import Unsupported
-from ..texture import Sampler, Texture2D, sampler1D, sampler1DShadow, sampler2D, sampler2DShadow
+from ..texture import (Sampler, Texture2D, Texture2DArray, Texture3D, sampler1D, sampler1DShadow, sampler2D,
+                       sampler2DArray, sampler2DArrayShadow, sampler2DShadow, sampler3D)
 
 WINDOW = 250
 TOLERANCE = 3.0 / 256.0
@@ -34,7 +35,17 @@ _FIXED_FRAGMENT = "#version 110\nvoid main() { gl_FragColor = gl_Color; }\n"
 
 
 _SAMPLERS = {"sampler1D": sampler1D, "sampler2D": sampler2D, "sampler1DShadow": sampler1DShadow,
-             "sampler2DShadow": sampler2DShadow}
+             "sampler2DShadow": sampler2DShadow, "sampler3D": sampler3D, "sampler2DArray": sampler2DArray,
+             "sampler2DArrayShadow": sampler2DArrayShadow}
+#: texture extensions that are core GL 3.0 and that the texture commands implement (RED depth mode)
+CORE_TEXTURE_EXTENSIONS = ("GL_ARB_texture_rg",)
+#: piglit's colour wheel (piglit_array_texture: layer k is colour k mod 4) and the 2x2x2
+#: texels of piglit_rgbw_texture_3d (x fastest, then y, then z)
+_WHEEL = np.float32([(1, 0, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1), (1, 1, 1, 1)])
+_RGBW_3D = np.float32([(1, 0, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1), (1, 1, 1, 1),
+                       (1, 1, 0, 1), (1, 0, 1, 1), (0, 1, 1, 1), (0, 0, 0, 1)]).reshape(2, 2, 2, 4)
+_NEAREST_EDGE = dict(min_filter="nearest", mag_filter="nearest", wrap_s="clamp_to_edge",
+                     wrap_t="clamp_to_edge", wrap_r="clamp_to_edge")
 
 
 class Skip(Exception):
@@ -125,7 +136,7 @@ class Runner:
         self.version = _glsl_version(test.require)
         self.size = (WINDOW, WINDOW)
         for r in test.require:
-            if re.match(r"GL_\w+", r) and not r.startswith("GL_MAX"):
+            if re.match(r"GL_\w+", r) and not r.startswith(("GL_MAX", *CORE_TEXTURE_EXTENSIONS)):
                 raise Skip(f"extension {r.split()[0]}")
             if r.startswith(("GLSL ES", "GL ES")):
                 raise Skip("OpenGL ES")
@@ -333,6 +344,19 @@ class Runner:
         elif m(r"tolerance", cmd):
             v = _floats(cmd)
             self.tolerance = np.array(v if len(v) == 4 else v[:1] * 4)
+        elif m(r"texture rgbw 3D (\d+)", cmd):
+            self.textures[int(_floats(cmd[len("texture rgbw 3D"):])[0])] = (Texture3D(_RGBW_3D), _NEAREST_EDGE)
+        elif m(r"texture rgbw 1D (\d+)", cmd):
+            self.textures[int(_floats(cmd[len("texture rgbw 1D"):])[0])] = (Texture2D(_WHEEL[None]), _NEAREST_EDGE)
+        elif m(r"texture rgbw 2DArray (\d+) \(", cmd):
+            unit, w, h, layers = (int(x) for x in _floats(cmd[len("texture rgbw 2DArray"):])[:4])
+            img = np.broadcast_to(_WHEEL[np.arange(layers) % 4][:, None, None], (layers, h, w, 4))
+            self.textures[unit] = (Texture2DArray(np.ascontiguousarray(img)), _NEAREST_EDGE)
+        elif m(r"texture shadow2DArray (\d+) \(", cmd):    # shadow2D's depth ramp in every layer
+            unit, w, h, layers = (int(x) for x in _floats(cmd[len("texture shadow2DArray"):])[:4])
+            depth = np.tile(np.arange(w, dtype=np.float32) / (w - 1), (layers, h, 1))[..., None]
+            self.textures[unit] = (Texture2DArray(depth), _NEAREST_EDGE)
+            self.depth[unit] = {"compare_func": "greater"}
         elif m(r"texture rgbw (\d+) \(", cmd):
             unit, w, h = (int(x) for x in _floats(cmd)[:3])
             img = np.zeros((h, w, 4), np.float32)
@@ -377,13 +401,13 @@ class Runner:
             self.textures[unit] = (Texture2D(np.round(img * 255).astype(np.uint8)),
                                    dict(min_filter="nearest", mag_filter="nearest",
                                         wrap_s="clamp_to_edge", wrap_t="clamp_to_edge"))
-        elif m(r"texparameter (1D|2D) ", cmd):
+        elif m(r"texparameter (1D|2D|3D|2DArray) ", cmd):
             words = cmd.split()
             unit = max(self.textures) if self.textures else 0
             if words[2] in ("compare_func", "depth_mode") and unit in self.depth:
                 self.depth[unit][words[2]] = words[3]
                 return
-            key = {"min": "min_filter", "mag": "mag_filter", "wrap_s": "wrap_s", "wrap_t": "wrap_t",
+            key = {"min": "min_filter", "mag": "mag_filter", "wrap_s": "wrap_s", "wrap_t": "wrap_t", "wrap_r": "wrap_r",
                    "lod_bias": "lod_bias", "min_lod": "min_lod", "max_lod": "max_lod"}.get(words[2])
             if key is None:
                 raise Skip(f"texparameter {words[2]}")
