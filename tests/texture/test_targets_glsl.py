@@ -1,0 +1,163 @@
+"""GLSL shaders with the further samplers, run by sg.Program.from_glsl and by llvmpipe.
+
+The same fragment shader source runs on both; each pixel reads its coordinates from a
+float data texture with texelFetch (exact on both), so the implicit LOD of texture() and
+textureQueryLod comes from the same per-quad differences. Measured: textureQueryLod
+within 1e-3 of llvmpipe with approximate_lod (its y with a lod bias differs by 8e-4,
+else by 5e-7); lookups within LINEAR_TOL; integer and gather results exact. In the
+compiled path a shader with these samplers runs eagerly with one CompileFallbackWarning.
+"""
+import warnings
+
+import numpy as np
+import pytest
+
+import softgl as sg
+from softgl.compile import CompileFallbackWarning
+from softgl.testing import llvmpipe_texture as O
+
+RNG = np.random.default_rng(16)
+W = H = 32
+QUAD = np.array([[0, 1, 2], [2, 1, 3]])
+NEAREST = sg.Sampler(min_filter="nearest", mag_filter="nearest")
+LINEAR_TOL = 5e-7
+_FS = """#version 450
+uniform sampler2D data;
+uniform {kind} tex;
+out vec4 color;
+void main() {{ vec4 p = texelFetch(data, ivec2(gl_FragCoord.xy), 0); color = {expr}; }}"""
+
+
+def _coordinates(width=3, lo=-0.2, hi=1.2):
+    """Per-pixel coordinates, scaled per quad so that lambda varies over [-8, 3]."""
+    y, x = np.mgrid[:H, :W].astype(np.float32)
+    scale = np.exp2(RNG.uniform(-8, 3, (H // 2, W // 2))).repeat(2, 0).repeat(2, 1).astype(np.float32)
+    p = RNG.uniform(lo, hi, (H, W, 4)).astype(np.float32)
+    p[..., 0] = x * scale / W
+    p[..., 1] = y * scale * RNG.uniform(0.3, 1, (H, W)) / H
+    if width > 2:
+        p[..., 2] = RNG.uniform(lo, hi, (H // 2, W // 2)).repeat(2, 0).repeat(2, 1) + (x + y) * scale / W
+    return p
+
+
+def _both(kind, expr, ours, theirs, p, compile=False):
+    """(softgl, llvmpipe) images of the shader; ``ours`` the softgl sampler, ``theirs``
+    (RawTexture, Sampler)."""
+    fs = _FS.format(kind=kind, expr=expr)
+    gl_image = O.render_fragment(GL, fs, (W, H), {"data": (O.RawTexture(O.GL_TEXTURE_2D, [p]), NEAREST),
+                                                 "tex": theirs})
+    fb = sg.Framebuffer(W, H)
+    sg.draw(fb, sg.Program.from_glsl(O._QUAD_VS, fs, compile=compile), {"a_pos": O.QUAD}, indices=QUAD,
+            uniforms={"data": sg.sampler2D(sg.Texture2D(p), NEAREST), "tex": ours}, depth_test=False)
+    return fb.color, gl_image
+
+
+@pytest.fixture(autouse=True)
+def _context(gl):
+    global GL
+    GL = gl
+
+
+MIP = sg.Texture2D(RNG.random((64, 64, 4)).astype(np.float32), mipmaps=True)
+MIP_LEVELS = [MIP.level(d) for d in range(MIP.n_levels)]
+
+
+@pytest.mark.parametrize("min_filter", ["linear_mipmap_linear", "nearest_mipmap_nearest", "linear",
+                                        "linear_mipmap_nearest"])
+@pytest.mark.parametrize("state", [{}, dict(min_lod=0.5, max_lod=2.2, lod_bias=0.7), dict(base_level=1, max_level=4),
+                                   dict(lod_bias=-3.0)], ids=["default", "clamped", "base", "bias"])
+def test_query_lod_2d(min_filter, state):
+    smp = sg.Sampler(min_filter=min_filter, approximate_lod=True, **state)
+    ours, theirs = _both("sampler2D", "vec4(textureQueryLod(tex, p.xy), 0.0, 1.0)", sg.sampler2D(MIP, smp),
+                         (O.RawTexture(O.GL_TEXTURE_2D, MIP_LEVELS), smp), _coordinates(2))
+    assert np.abs(ours[..., :2] - theirs[..., :2]).max() <= 1e-3
+
+
+def test_query_lod_cube_3d_array():
+    smp = sg.Sampler(min_filter="linear_mipmap_linear", approximate_lod=True)
+    volume = sg.Texture3D(RNG.random((16, 16, 16, 4)).astype(np.float32), mipmaps=True)
+    p = _coordinates()
+    ours, theirs = _both("sampler3D", "vec4(textureQueryLod(tex, p.xyz), 0.0, 1.0)", sg.sampler3D(volume, smp),
+                         (O.RawTexture(O.GL_TEXTURE_3D, [volume.level(d) for d in range(volume.n_levels)]), smp), p)
+    assert np.abs(ours - theirs).max() <= 1e-3
+    layers = sg.Texture2DArray(RNG.random((3, 16, 16, 4)).astype(np.float32), mipmaps=True)
+    levels = [np.stack([t.level(d) for t in layers.layers]) for d in range(layers.n_levels)]
+    ours, theirs = _both("sampler2DArray", "vec4(textureQueryLod(tex, p.xy), texture(tex, p.xyz).rg)",
+                         sg.sampler2DArray(layers, smp), (O.RawTexture(O.GL_TEXTURE_2D_ARRAY, levels), smp), p)
+    assert np.abs(ours - theirs).max() <= 1e-3
+
+
+def test_3d_texture_with_implicit_lod_and_bias():
+    smp = sg.Sampler(min_filter="linear_mipmap_linear", approximate_lod=True, wrap_r="mirrored_repeat")
+    volume = sg.Texture3D(RNG.random((8, 8, 8, 4)).astype(np.float32), mipmaps=True)
+    levels = [volume.level(d) for d in range(volume.n_levels)]
+    for expr in ("texture(tex, p.xyz)", "texture(tex, p.xyz, p.w)",
+                 "textureProj(tex, vec4(p.xyz, 1.0) * 2.0)"):
+        ours, theirs = _both("sampler3D", expr, sg.sampler3D(volume, smp), (O.RawTexture(O.GL_TEXTURE_3D, levels), smp),
+                             _coordinates())
+        assert np.abs(ours - theirs).max() <= 1e-5, expr
+
+
+def test_filtered_shadow_in_glsl():
+    depth = sg.Texture2D(RNG.random((16, 16, 1)).astype(np.float32), mipmaps=True)
+    levels = [depth.level(d)[..., :1] for d in range(depth.n_levels)]
+    smp = sg.Sampler(min_filter="linear_mipmap_linear", approximate_lod=True)
+    ours, theirs = _both("sampler2DShadow", "vec4(texture(tex, p.xyz), textureGather(tex, p.xy, p.z).xyz)",
+                         sg.sampler2DShadow(depth, smp, compare_func="lequal"),
+                         (O.RawTexture(O.GL_TEXTURE_2D, levels, "depth", compare=0x0203), smp),
+                         _coordinates(3, 0.0, 1.0))
+    # a filtered comparison is a blend of 0s and 1s: llvmpipe's approximate LOD moves it a little
+    assert np.abs(ours[..., 0] - theirs[..., 0]).max() <= 0.02
+    assert (ours[..., 1:] == theirs[..., 1:]).all()
+
+
+def test_integer_samplers_and_gather_in_glsl():
+    texels = RNG.integers(-1000, 1000, (16, 16, 4)).astype(np.int32)
+    smp = sg.Sampler(min_filter="nearest", mag_filter="nearest")
+    expr = "vec4(texelFetch(tex, ivec2(p.xy * 16.0), 0) + textureGatherOffset(tex, p.xy, ivec2(2, -1), 3))"
+    ours, theirs = _both("isampler2D", expr, sg.isampler2D(sg.IntegerTexture(texels), smp),
+                         (O.RawTexture(O.GL_TEXTURE_2D, [texels], "i"), smp), _coordinates(2, 0.0, 1.0))
+    assert (ours == theirs).all()
+
+
+@pytest.mark.parametrize("kind, size", [("sampler3D", "ivec3"), ("sampler2DArray", "ivec3"),
+                                        ("samplerCubeArray", "ivec3"), ("usampler2D", "ivec2")])
+def test_texture_size_every_target(kind, size):
+    textures = {"sampler3D": (sg.sampler3D(sg.Texture3D(np.zeros((4, 8, 16, 1), np.float32), mipmaps=True)),
+                              O.GL_TEXTURE_3D, [np.zeros((4 >> d or 1, 8 >> d or 1, 16 >> d, 4)) for d in range(5)]),
+                "sampler2DArray": (sg.sampler2DArray(sg.Texture2DArray(np.zeros((3, 8, 16, 1), np.float32),
+                                                                       mipmaps=True)),
+                                   O.GL_TEXTURE_2D_ARRAY, [np.zeros((3, 8 >> d or 1, 16 >> d, 4)) for d in range(5)]),
+                "samplerCubeArray": (sg.samplerCubeArray(sg.TextureCubeArray(np.zeros((2, 6, 8, 8, 1), np.float32),
+                                                                             mipmaps=True)),
+                                     O.GL_TEXTURE_CUBE_MAP_ARRAY, [np.zeros((12, 8 >> d, 8 >> d, 4)) for d in range(4)]),
+                "usampler2D": (sg.usampler2D(sg.IntegerTexture([np.zeros((8 >> d or 1, 16 >> d, 1), np.uint8)
+                                                                 for d in range(5)]), NEAREST),
+                               O.GL_TEXTURE_2D, [np.zeros((8 >> d or 1, 16 >> d, 4)) for d in range(5)])}
+    ours, target, levels = textures[kind]
+    texels = "u" if kind.startswith("u") else "f"
+    expr = ("vec4(textureSize(tex, 1), textureQueryLevels(tex))" if size == "ivec3" else
+            "vec4(textureSize(tex, 1), textureSize(tex, 2).x, textureQueryLevels(tex))")
+    mine, theirs = _both(kind, expr, ours, (O.RawTexture(target, levels, texels), ours.sampler), _coordinates(2))
+    assert (mine == theirs).all(), (mine[0, 0], theirs[0, 0])
+
+
+def test_compiled_path_falls_back_to_eager():
+    volume = sg.Texture3D(RNG.random((4, 4, 4, 4)).astype(np.float32))
+    smp = sg.Sampler(min_filter="linear")
+    fs = ("#version 450\nuniform sampler3D tex;\nout vec4 color;\n"
+          "void main() { color = texture(tex, vec3(gl_FragCoord.xy / 32.0, 0.4)); }")
+    images = []
+    for compile in ("auto", False):
+        fb = sg.Framebuffer(W, H)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            sg.draw(fb, sg.Program.from_glsl(O._QUAD_VS, fs, compile=compile), {"a_pos": O.QUAD}, indices=QUAD,
+                    uniforms={"tex": sg.sampler3D(volume, smp)}, depth_test=False)
+        fallbacks = [w for w in caught if issubclass(w.category, CompileFallbackWarning)]
+        assert len(fallbacks) == (1 if compile else 0)
+        assert not compile or "texture() on a sampler3D" in str(fallbacks[0].message)
+        images.append(fb.color)
+    np.testing.assert_array_equal(images[0], images[1])
+    theirs = O.render_fragment(GL, fs, (W, H), {"tex": (O.RawTexture(O.GL_TEXTURE_3D, [volume.level(0)]), smp)})
+    assert np.abs(images[0] - theirs).max() <= LINEAR_TOL
