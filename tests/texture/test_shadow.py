@@ -28,10 +28,16 @@ def test_the_reference_is_clamped_to_the_depth_range():
 def test_bad_state_is_named():
     with pytest.raises(ValueError, match="compare_func"):
         sg.sampler2DShadow(RAMP, NEAREST, compare_func="sometimes")
-    with pytest.raises(NotImplementedError, match="filtered depth comparison"):
-        sg.sampler2DShadow(RAMP, sg.Sampler(min_filter=sg.LINEAR, mag_filter=sg.LINEAR))
     with pytest.raises(ValueError, match=r"P: expected shape \(\.\.\., 3\)"):
         sg.texture_shadow(sg.sampler2DShadow(RAMP, NEAREST), np.float32([[0.5, 0.5]]))
+
+
+def test_linear_filtering_blends_the_comparisons():
+    smp = sg.Sampler(min_filter=sg.LINEAR, mag_filter=sg.LINEAR, wrap_s="clamp_to_edge")
+    s = sg.sampler2DShadow(RAMP, smp, compare_func="lequal")
+    # s = 0.5 lies halfway between texels 1 (1/3) and 2 (2/3): 0.5 <= 1/3 fails, 0.5 <= 2/3 holds
+    P = np.float32([[0.5, 0.5, 0.5], [0.5, 0.5, 0.2], [0.5, 0.5, 0.9], [0.4375, 0.5, 0.5]])
+    assert sg.texture_shadow(s, P).ravel().tolist() == [0.5, 1.0, 0.0, 0.25]     # alpha = 1/4 at s = 7/16
 
 
 def test_one_dimensional_samplers_are_one_texel_high():
