@@ -177,7 +177,14 @@ def _raw():
             "bind": fn(b"glBindTexture", u, u), "active": fn(b"glActiveTexture", u),
             "image2d": fn(b"glTexImage2D", u, i, i, i, i, i, u, u, p),
             "image3d": fn(b"glTexImage3D", u, i, i, i, i, i, i, u, u, p),
-            "Iiv": fn(b"glTexParameterIiv", u, u, p), "Iuiv": fn(b"glTexParameterIuiv", u, u, p)}
+            "Iiv": fn(b"glTexParameterIiv", u, u, p), "Iuiv": fn(b"glTexParameterIuiv", u, u, p),
+            "store": fn(b"glPixelStorei", u, i), "buffer": fn(b"glBindBuffer", u, u)}
+
+
+#: GL_PIXEL_UNPACK_BUFFER, and the unpack state glTexImage reads (alignment, row length,
+#: image height, skipped pixels, rows and images) with the values for tightly packed texels
+_UNPACK_BUFFER = 0x88EC
+_UNPACK = ((0x0CF5, 1), (0x0CF2, 0), (0x806E, 0), (0x0CF4, 0), (0x0CF3, 0), (0x806D, 0))
 
 
 class RawTexture:
@@ -195,6 +202,9 @@ class RawTexture:
         self.target, self.name = target, ctypes.c_uint(0)
         gl["gen"](1, ctypes.byref(self.name))
         self.use(0)
+        gl["buffer"](_UNPACK_BUFFER, 0)          # texels come from client memory, tightly packed
+        for pname, value in _UNPACK:
+            gl["store"](pname, value)
         internal, fmt, typ = _FORMATS[kind]
         dtype = {"i": np.int32, "u": np.uint32}.get(kind, np.float32)
         for d, lv in enumerate(levels):
@@ -265,12 +275,14 @@ def render_fragment(ctx, fragment: str, size, textures: dict) -> np.ndarray:
         if name in prog:
             prog[name].value = unit
     ctx.enable_direct(GL_TEXTURE_CUBE_MAP_SEAMLESS)
+    previous = ctx.fbo                   # transform feedback lookups need a framebuffer bound
     fbo.use()
     ctx.viewport = (0, 0, w, h)
     fbo.clear()
     vao.render(moderngl.TRIANGLE_STRIP)
     ctx.finish()
     out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(h, w, 4).copy()
+    previous.use()
     for obj in (vao, vbo, fbo, prog):
         obj.release()
     return out
