@@ -362,7 +362,7 @@ def texture(m, lanes, function, sampler, coords, extra=(), offset=None, bias=Non
         bias = None if bias is None else _broadcast(bias, lanes)
     fixed = {k: v for k, v in (("offset", offset), ("bias", bias), ("comp", comp)) if v is not None}
     implicit = function in ("texture", "textureOffset") and (traced or _glsl.in_fragment_stage())
-    zero = np.zeros((lanes, 4), getattr(sampler, "result_dtype", np.float32))
+    zero = None if traced else np.zeros((lanes, 4), getattr(sampler, "result_dtype", np.float32))
     if m is True:
         return fn(sampler, coords, *extra, **fixed)
     if m is False:

@@ -178,7 +178,8 @@ def _raw():
             "image2d": fn(b"glTexImage2D", u, i, i, i, i, i, u, u, p),
             "image3d": fn(b"glTexImage3D", u, i, i, i, i, i, i, u, u, p),
             "Iiv": fn(b"glTexParameterIiv", u, u, p), "Iuiv": fn(b"glTexParameterIuiv", u, u, p),
-            "store": fn(b"glPixelStorei", u, i), "buffer": fn(b"glBindBuffer", u, u)}
+            "store": fn(b"glPixelStorei", u, i), "buffer": fn(b"glBindBuffer", u, u),
+            "uniform1i": fn(b"glProgramUniform1i", u, i, i)}
 
 
 #: GL_PIXEL_UNPACK_BUFFER, and the unpack state glTexImage reads (alignment, row length,
@@ -272,8 +273,8 @@ def render_fragment(ctx, fragment: str, size, textures: dict) -> np.ndarray:
     for unit, (name, (tex, smp)) in enumerate(textures.items()):
         tex.use(unit)
         apply_sampler_state(tex.target, smp)
-        if name in prog:
-            prog[name].value = unit
+        if name in prog:           # glUniform1i: moderngl does not know every sampler type
+            _raw()["uniform1i"](prog.glo, prog[name].location, unit)
     ctx.enable_direct(GL_TEXTURE_CUBE_MAP_SEAMLESS)
     previous = ctx.fbo                   # transform feedback lookups need a framebuffer bound
     fbo.use()

@@ -188,7 +188,10 @@ class Runner:
             raise Skip(f"{glsl_type} uniforms")
         if glsl_type.endswith("Shadow") != (unit in self.depth):
             raise Skip(f"{glsl_type} reading a {'depth' if unit in self.depth else 'colour'} texture")
-        return kind(tex, Sampler(**state), **self.depth.get(unit, {}))
+        try:
+            return kind(tex, Sampler(**state), **self.depth.get(unit, {}))
+        except TypeError as exc:            # e.g. a sampler3D uniform reading a 2D texture unit
+            raise Skip(f"{glsl_type} reading a {type(tex).__name__}: {exc}") from None
 
     def draw(self, attributes: dict, tris):
         prog = self.program.program(compile="auto" if self.compile else False)

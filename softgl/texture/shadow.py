@@ -25,7 +25,7 @@ from . import lod as _lod
 from .arrays import sampler2DArray
 from .binding import sampler2D, samplerCube
 from .query import lambda_of
-from .targets import coordinates
+from .targets import coordinates, implicit_derivatives
 
 F32 = np.float32
 _COMPARE = (lambda r, d: np.zeros(np.broadcast_shapes(r.shape, d.shape), bool), np.less, np.equal,
@@ -143,10 +143,13 @@ def texture_shadow(s, P, bias=None, lod=None) -> np.ndarray:
     biases = None if bias is None else np.broadcast_to(np.asarray(bias, F32).reshape(-1), (len(flat),))
     if isinstance(s, sampler2DArrayShadow):
         _, st, layer = s._split("P", P[..., :3])
+        grads = None if lods is not None else implicit_derivatives(st)     # over whole quads
+        lods = np.zeros(len(flat), F32) if lods is None and grads is None else lods
 
         def run(layer_sampler, idx):
             pick = (lambda a: None if a is None else a[idx])
-            return _filtered_compare(layer_sampler, st[idx], ref[idx], pick(lods), None, pick(biases))[:, None]
+            return _filtered_compare(layer_sampler, st[idx], ref[idx], pick(lods),
+                                     None if grads is None else [g[idx] for g in grads], pick(biases))[:, None]
         return s._each_layer(batch, layer, run, width=1)
     out = _filtered_compare(s, flat[:, :-1], ref, lods, None, biases)
     return out.reshape(batch + (1,))

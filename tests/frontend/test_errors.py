@@ -50,5 +50,5 @@ def test_link_error_for_an_unwritten_input():
 
 def test_unsupported_features_are_named():
     from softgl.frontend import Unsupported
-    with pytest.raises(Unsupported, match=r"unsupported: texture lookups on sampler3D"):
-        compile_fs(fragment("  color = texture(t, vec3(uv, 0.0));", "uniform sampler3D t;"))
+    with pytest.raises(Unsupported, match=r"unsupported: texture lookups on sampler1DArray"):
+        compile_fs(fragment("  color = texture(t, vec2(uv.x, 0.0));", "uniform sampler1DArray t;"))

@@ -28,10 +28,17 @@ def test_a_wrong_expectation_fails_with_the_probe(tmp_path, capsys):
 
 
 def test_unsupported_features_skip_with_their_name(tmp_path):
+    src = (HERE / "texture-rgbw-nearest.shader_test").read_text()
+    (tmp_path / "s.shader_test").write_text(src.replace("texture2D(tex, uv)", "shadow2DRect(tex, vec3(uv, 0.0))"))
+    r = run_file(tmp_path / "s.shader_test")
+    assert (r.status, r.reason) == ("skip", "fragment 3:30: unsupported: built-in function shadow2DRect()")
+
+
+def test_a_sampler_of_another_target_than_its_unit_skips(tmp_path):
     src = (HERE / "texture-rgbw-nearest.shader_test").read_text().replace("sampler2D", "sampler3D")
     (tmp_path / "s.shader_test").write_text(src.replace("texture2D(tex, uv)", "texture3D(tex, vec3(uv, 0.0))"))
     r = run_file(tmp_path / "s.shader_test")
-    assert (r.status, r.reason) == ("skip", "fragment 3:30: unsupported: built-in function texture3D()")
+    assert r.status == "skip" and r.reason.startswith("sampler3D reading a Texture2D")
 
 
 def test_a_compile_error_is_a_failure_not_a_crash(tmp_path):

@@ -4,7 +4,7 @@ The same fragment shader source runs on both; each pixel reads its coordinates f
 float data texture with texelFetch (exact on both), so the implicit LOD of texture() and
 textureQueryLod comes from the same per-quad differences. Measured: textureQueryLod
 within 1e-3 of llvmpipe with approximate_lod (its y with a lod bias differs by 8e-4,
-else by 5e-7); lookups within LINEAR_TOL; integer and gather results exact. In the
+else by 5e-7); lookups within LINEAR_TOL (cube maps CUBE_TOL); integer and gather results exact. In the
 compiled path a shader with these samplers runs eagerly with one CompileFallbackWarning.
 """
 import warnings
@@ -21,6 +21,7 @@ W = H = 32
 QUAD = np.array([[0, 1, 2], [2, 1, 3]])
 NEAREST = sg.Sampler(min_filter="nearest", mag_filter="nearest")
 LINEAR_TOL = 5e-7
+CUBE_TOL = 1e-6               # a seamless cube's corner taps are means of three: one more rounding
 _FS = """#version 450
 uniform sampler2D data;
 uniform {kind} tex;
@@ -161,3 +162,28 @@ def test_compiled_path_falls_back_to_eager():
     np.testing.assert_array_equal(images[0], images[1])
     theirs = O.render_fragment(GL, fs, (W, H), {"tex": (O.RawTexture(O.GL_TEXTURE_3D, [volume.level(0)]), smp)})
     assert np.abs(images[0] - theirs).max() <= LINEAR_TOL
+
+
+def test_cube_and_array_shadow_and_cube_array_in_glsl():
+    p = _coordinates(3)
+    p[..., :3] = RNG.normal(size=(H, W, 3))
+    p[..., 3] = RNG.uniform(0, 1, (H, W))
+    smp = sg.Sampler(min_filter="linear", mag_filter="linear", wrap_s="clamp_to_edge", wrap_t="clamp_to_edge")
+    faces = RNG.random((6, 8, 8, 1)).astype(np.float32)
+    ours, theirs = _both("samplerCubeShadow", "vec4(texture(tex, p), 0.0, 0.0, 1.0)",
+                         sg.samplerCubeShadow(sg.TextureCube(faces), smp, compare_func="greater"),
+                         (O.RawTexture(O.GL_TEXTURE_CUBE_MAP, [faces], "depth", compare=0x0204), smp), p)
+    assert np.abs(ours - theirs).max() <= CUBE_TOL
+    layers = RNG.random((3, 8, 8, 1)).astype(np.float32)
+    q = p.copy()
+    q[..., :2] = RNG.uniform(0, 1, (H, W, 2))
+    q[..., 2] = RNG.uniform(-0.5, 2.5, (H, W))
+    ours, theirs = _both("sampler2DArrayShadow", "vec4(texture(tex, p), 0.0, 0.0, 1.0)",
+                         sg.sampler2DArrayShadow(sg.Texture2DArray(layers), smp, compare_func="lequal"),
+                         (O.RawTexture(O.GL_TEXTURE_2D_ARRAY, [layers], "depth", compare=0x0203), smp), q)
+    assert np.abs(ours - theirs).max() <= CUBE_TOL
+    cubes = RNG.random((2, 6, 4, 4, 4)).astype(np.float32)
+    ours, theirs = _both("samplerCubeArray", "textureLod(tex, p, 0.0) + textureGather(tex, p, 1)",
+                         sg.samplerCubeArray(sg.TextureCubeArray(cubes), smp),
+                         (O.RawTexture(O.GL_TEXTURE_CUBE_MAP_ARRAY, [cubes.reshape(12, 4, 4, 4)]), smp), p)
+    assert np.abs(ours - theirs).max() <= CUBE_TOL
