@@ -7,6 +7,8 @@ transpose). All generic names of one line vary together. ``out`` marks an out pa
 """
 from __future__ import annotations
 
+import re
+
 from .types import GType, builtin_type, vec
 
 _TABLE = """
@@ -226,50 +228,37 @@ float texture(sampler1DShadow, vec3, float)
 vec4 ftransform()
 """
 
-#: the texture functions of the further targets: "g" expands to the float, int and uint
-#: samplers ("", "i", "u") with gvec4 their vec4, ivec4, uvec4 result (GLSL 4.60 §8.9)
+#: the texture functions of the 3D and array targets, per target: $T its name, $P the
+#: coordinate, $dP a derivative, $O an offset (none on cube map arrays: their lines with
+#: $O and texelFetch are left out), $Q textureQueryLod's coordinate (GLSL 4.60 §8.9)
+_TARGET_TEMPLATE = """
+gvec4 texture(gsampler$T, $P)
+gvec4 texture(gsampler$T, $P, float)
+gvec4 textureLod(gsampler$T, $P, float)
+gvec4 textureGrad(gsampler$T, $P, $dP, $dP)
+gvec4 textureOffset(gsampler$T, $P, $O)
+gvec4 textureOffset(gsampler$T, $P, $O, float)
+gvec4 textureLodOffset(gsampler$T, $P, float, $O)
+gvec4 textureGradOffset(gsampler$T, $P, $dP, $dP, $O)
+gvec4 texelFetch(gsampler$T, ivec3, int)
+gvec4 texelFetchOffset(gsampler$T, ivec3, int, $O)
+ivec3 textureSize(gsampler$T, int)
+int textureQueryLevels(gsampler$T)
+vec2 textureQueryLod(gsampler$T, $Q)
+"""
+_TARGETS = (("3D", "vec3", "vec3", "ivec3", "vec3"), ("2DArray", "vec3", "vec2", "ivec2", "vec2"),
+            ("CubeArray", "vec4", "vec3", None, "vec3"))
+#: the functions the template does not cover: "g" expands to the float, int and uint
+#: samplers ("", "i", "u") with gvec4 their vec4, ivec4, uvec4 result
 _GTEXTURE = """
-gvec4 texture(gsampler3D, vec3)
-gvec4 texture(gsampler3D, vec3, float)
-gvec4 textureLod(gsampler3D, vec3, float)
-gvec4 textureGrad(gsampler3D, vec3, vec3, vec3)
-gvec4 textureOffset(gsampler3D, vec3, ivec3)
-gvec4 textureOffset(gsampler3D, vec3, ivec3, float)
-gvec4 textureLodOffset(gsampler3D, vec3, float, ivec3)
-gvec4 textureGradOffset(gsampler3D, vec3, vec3, vec3, ivec3)
 gvec4 textureProj(gsampler3D, vec4)
 gvec4 textureProj(gsampler3D, vec4, float)
 gvec4 textureProjLod(gsampler3D, vec4, float)
 gvec4 textureProjGrad(gsampler3D, vec4, vec3, vec3)
-gvec4 texelFetch(gsampler3D, ivec3, int)
-gvec4 texelFetchOffset(gsampler3D, ivec3, int, ivec3)
-ivec3 textureSize(gsampler3D, int)
-int textureQueryLevels(gsampler3D)
-vec2 textureQueryLod(gsampler3D, vec3)
-gvec4 texture(gsampler2DArray, vec3)
-gvec4 texture(gsampler2DArray, vec3, float)
-gvec4 textureLod(gsampler2DArray, vec3, float)
-gvec4 textureGrad(gsampler2DArray, vec3, vec2, vec2)
-gvec4 textureOffset(gsampler2DArray, vec3, ivec2)
-gvec4 textureOffset(gsampler2DArray, vec3, ivec2, float)
-gvec4 textureLodOffset(gsampler2DArray, vec3, float, ivec2)
-gvec4 textureGradOffset(gsampler2DArray, vec3, vec2, vec2, ivec2)
-gvec4 texelFetch(gsampler2DArray, ivec3, int)
-gvec4 texelFetchOffset(gsampler2DArray, ivec3, int, ivec2)
-ivec3 textureSize(gsampler2DArray, int)
-int textureQueryLevels(gsampler2DArray)
-vec2 textureQueryLod(gsampler2DArray, vec2)
 gvec4 textureGather(gsampler2DArray, vec3)
 gvec4 textureGather(gsampler2DArray, vec3, int)
 gvec4 textureGatherOffset(gsampler2DArray, vec3, ivec2)
 gvec4 textureGatherOffset(gsampler2DArray, vec3, ivec2, int)
-gvec4 texture(gsamplerCubeArray, vec4)
-gvec4 texture(gsamplerCubeArray, vec4, float)
-gvec4 textureLod(gsamplerCubeArray, vec4, float)
-gvec4 textureGrad(gsamplerCubeArray, vec4, vec3, vec3)
-ivec3 textureSize(gsamplerCubeArray, int)
-int textureQueryLevels(gsamplerCubeArray)
-vec2 textureQueryLod(gsamplerCubeArray, vec3)
 gvec4 textureGather(gsamplerCubeArray, vec4)
 gvec4 textureGather(gsamplerCubeArray, vec4, int)
 gvec4 textureGather(gsampler2D, vec2)
@@ -281,31 +270,21 @@ gvec4 textureGather(gsamplerCube, vec3, int)
 vec2 textureQueryLod(gsampler2D, vec2)
 vec2 textureQueryLod(gsamplerCube, vec3)
 """
-#: integer 2D and cube samplers: sampler2D's / samplerCube's functions (the float ones are above)
-_INTEGER_TEXTURE = """
-gvec4 texture(gsampler2D, vec2)
-gvec4 texture(gsampler2D, vec2, float)
-gvec4 textureLod(gsampler2D, vec2, float)
-gvec4 textureGrad(gsampler2D, vec2, vec2, vec2)
-gvec4 textureOffset(gsampler2D, vec2, ivec2)
-gvec4 textureOffset(gsampler2D, vec2, ivec2, float)
-gvec4 textureLodOffset(gsampler2D, vec2, float, ivec2)
-gvec4 textureGradOffset(gsampler2D, vec2, vec2, vec2, ivec2)
-gvec4 textureProj(gsampler2D, vec3)
-gvec4 textureProj(gsampler2D, vec4)
-gvec4 textureProjLod(gsampler2D, vec3, float)
-gvec4 textureProjLod(gsampler2D, vec4, float)
-gvec4 texelFetch(gsampler2D, ivec2, int)
-gvec4 texelFetchOffset(gsampler2D, ivec2, int, ivec2)
-ivec2 textureSize(gsampler2D, int)
-int textureQueryLevels(gsampler2D)
-gvec4 texture(gsamplerCube, vec3)
-gvec4 texture(gsamplerCube, vec3, float)
-gvec4 textureLod(gsamplerCube, vec3, float)
-gvec4 textureGrad(gsamplerCube, vec3, vec3, vec3)
-ivec2 textureSize(gsamplerCube, int)
-int textureQueryLevels(gsamplerCube)
-"""
+
+
+def _target_lines() -> str:
+    """_TARGET_TEMPLATE for each of _TARGETS, as table lines."""
+    out = []
+    for target, P, dP, O, Q in _TARGETS:
+        for line in _TARGET_TEMPLATE.strip().splitlines():
+            if O is None and ("$O" in line or "texelFetch" in line):
+                continue
+            for key, value in (("$T", target), ("$dP", dP), ("$P", P), ("$O", O or ""), ("$Q", Q)):
+                line = line.replace(key, value)
+            out.append(line)
+    return "\n".join(out)
+
+
 #: depth-comparison lookups beyond sampler2DShadow's texture / textureLod / textureProj
 _SHADOW = """
 float texture(samplerCubeShadow, vec4)
@@ -336,6 +315,16 @@ def _sampler_lines(table: str, prefixes) -> list:
     sampler, gvec4 -> prefix + vec4."""
     return [line.replace("gsampler", p + "sampler").replace("gvec4", p + "vec4")
             for p in prefixes for line in table.strip().splitlines()]
+
+
+def _integer_lines(table: str) -> list:
+    """The isampler / usampler twins of the GLSL 1.30 sampler2D and samplerCube functions of
+    ``table`` (the 1.10 names texture2D* / textureCube* have none): an integer sampler
+    takes what its float twin takes and returns an ivec4 / uvec4."""
+    twins = [line for line in table.strip().splitlines()
+             if re.match(r"\w+ (texture(?!2D|Cube)\w*|texel\w+)\((sampler2D|samplerCube)[,)]", line)]
+    return [re.sub(r"^vec4 ", p + "vec4 ", line).replace("(sampler", f"({p}sampler")
+            for p in ("i", "u") for line in twins]
 
 
 _GENERIC = {"genType": "float", "genIType": "int", "genUType": "uint", "genBType": "bool",
@@ -400,8 +389,8 @@ def _expand(line: str):
 
 def _build() -> dict:
     table: dict[str, list] = {}
-    lines = (_TABLE.strip().splitlines() + _sampler_lines(_GTEXTURE, ("", "i", "u"))
-             + _sampler_lines(_INTEGER_TEXTURE, ("i", "u")) + _SHADOW.strip().splitlines())
+    lines = (_TABLE.strip().splitlines() + _sampler_lines(_target_lines() + _GTEXTURE, ("", "i", "u"))
+             + _integer_lines(_TABLE) + _SHADOW.strip().splitlines())
     for line in lines:
         for sig in _expand(line):
             table.setdefault(sig.name, []).append(sig)

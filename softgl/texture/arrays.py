@@ -18,12 +18,12 @@ from .binding import sampler2D, samplerCube
 from .fetch import fetch_texels
 from .query import textureQueryLod
 from .sampler import Sampler
-from .targets import (TargetSampler, array_layer, coordinates, implicit_derivatives,
+from .targets import (LevelSizes, TargetSampler, array_layer, coordinates, implicit_derivatives,
                       integer_coordinates, level_of, per_element_levels)
 from .textures import Texture2D, TextureCube
 
 
-class _ArrayTexture:
+class _ArrayTexture(LevelSizes):
     layer_type: type = Texture2D
     axes = 4                                     # (layers, H, W, C)
 
@@ -44,14 +44,6 @@ class _ArrayTexture:
                        for k in range(len(arrays[0]))]
         first = self.layers[0]
         self.format, self.n_levels, self.sizes = first.format, first.n_levels, first.sizes
-
-    @property
-    def width(self) -> int:
-        return int(self.sizes[0, 0])
-
-    @property
-    def height(self) -> int:
-        return int(self.sizes[0, 1])
 
     @property
     def depth(self) -> int:
@@ -75,9 +67,6 @@ class TextureCubeArray(_ArrayTexture):
 
     layer_type = TextureCube
     axes = 5
-
-    def __init__(self, layers, mipmaps: bool = False, srgb: bool = False, mipmap_filter: str = "area"):
-        super().__init__(layers, mipmaps, srgb, mipmap_filter)
 
 
 class _LayeredSampler(TargetSampler):

@@ -15,6 +15,18 @@ import numpy as np
 from ..glsl.derivatives import dFdxCoarse, dFdyCoarse, in_fragment_stage
 
 
+class LevelSizes:
+    """``width`` and ``height`` of level 0, from a texture's ``sizes`` (n_levels, 2 | 3)."""
+
+    @property
+    def width(self) -> int:
+        return int(self.sizes[0, 0])
+
+    @property
+    def height(self) -> int:
+        return int(self.sizes[0, 1])
+
+
 class TargetSampler:
     """A bound sampler whose lookups are its own methods; ``lookups`` counts them."""
 

@@ -30,7 +30,7 @@ from .formats import image_format
 from .mipmaps import full_chain_length, tap_weights
 from .query import query_lod, unclamped_sampler
 from .sampler import Sampler
-from .targets import (TargetSampler, coordinates, implicit_derivatives, integer_coordinates,
+from .targets import (LevelSizes, TargetSampler, coordinates, implicit_derivatives, integer_coordinates,
                       level_of, per_element_levels)
 from .wrap import BORDER, wrap
 
@@ -50,7 +50,7 @@ def _reduce_axis(a: np.ndarray, axis: int) -> np.ndarray:
     return out / den
 
 
-class Texture3D:
+class Texture3D(LevelSizes):
     """A 3D texture: ``volume`` (D, H, W, C), C in 1..4, uint8 (unorm), float16 or float32,
     slice 0 at r = 0 and row 0 at t = 0; or a list of levels; ``mipmaps=True`` builds the
     chain (area filter, see the module docstring). Stored decoded as float32 RGBA: level d
@@ -86,14 +86,6 @@ class Texture3D:
         counts = np.array([lv[..., 0].size for lv in levels], np.int64)
         self.offsets = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
         self.data = np.ascontiguousarray(np.concatenate([lv.reshape(-1, 4) for lv in levels]), F32)
-
-    @property
-    def width(self) -> int:
-        return int(self.sizes[0, 0])
-
-    @property
-    def height(self) -> int:
-        return int(self.sizes[0, 1])
 
     @property
     def depth(self) -> int:
