@@ -187,3 +187,13 @@ def test_cube_and_array_shadow_and_cube_array_in_glsl():
                          sg.samplerCubeArray(sg.TextureCubeArray(cubes), smp),
                          (O.RawTexture(O.GL_TEXTURE_CUBE_MAP_ARRAY, [cubes.reshape(12, 4, 4, 4)]), smp), p)
     assert np.abs(ours - theirs).max() <= CUBE_TOL
+
+
+def test_texel_fetch_with_a_level_per_fragment():
+    layers = sg.Texture2DArray(RNG.random((3, 16, 16, 4)).astype(np.float32), mipmaps=True)
+    levels = [np.stack([t.level(d) for t in layers.layers]) for d in range(layers.n_levels)]
+    smp = sg.Sampler(min_filter="nearest_mipmap_nearest", mag_filter="nearest")
+    expr = "texelFetch(tex, ivec3(p.xy * 16.0, p.z * 3.0), int(p.w * 6.0) - 1)"
+    ours, theirs = _both("sampler2DArray", expr, sg.sampler2DArray(layers, smp),
+                         (O.RawTexture(O.GL_TEXTURE_2D_ARRAY, levels), smp), _coordinates(3, 0.0, 1.0))
+    assert (ours == theirs).all()
