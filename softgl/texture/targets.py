@@ -3,7 +3,8 @@
 A sampler of these targets carries its lookups as methods named after the GLSL functions
 (``texture``, ``textureLod``, ``texelFetch``, ``textureSize``, ...); the public functions
 of ``softgl.texture.lookup`` hand such a sampler to its method, so ``sg.texture(s, P)``
-works for every target. A function the target does not have in GLSL raises TypeError.
+works for every target. A function the target lacks (in GLSL, or in softgl, as
+textureGather on integer cube maps) raises TypeError.
 The checks shared by these targets are here too.
 """
 from __future__ import annotations
@@ -36,7 +37,8 @@ class TargetSampler:
     def call(self, function: str, *args, **kwargs):
         method = getattr(type(self), function, None)
         if method is None:
-            raise TypeError(f"s: GLSL has no {function}() for a {type(self).__name__}")
+            raise TypeError(f"s: {function}() does not take a {type(self).__name__} (not in GLSL, or not in "
+                            f"softgl: see the sampler's module)")
         return method(self, *args, **kwargs)
 
     def __repr__(self):

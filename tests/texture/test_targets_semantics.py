@@ -127,7 +127,7 @@ def test_bad_input_is_named():
         sg.texelFetch(s, np.zeros((3, 3), np.float32), 0)
     with pytest.raises(TypeError, match="offset: expected three integers"):
         sg.textureOffset(s, np.zeros((1, 3), np.float32), np.array([1, 1]))
-    with pytest.raises(TypeError, match="GLSL has no textureGather"):
+    with pytest.raises(TypeError, match=r"textureGather\(\) does not take a sampler3D"):
         sg.textureGather(s, np.zeros((1, 3), np.float32))
     with pytest.raises(ValueError, match="comp: expected a constant int 0..3"):
         sg.textureGather(sg.sampler2D(sg.Texture2D(np.zeros((2, 2, 1), np.float32)), NEAREST),
