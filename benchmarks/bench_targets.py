@@ -33,25 +33,28 @@ def _cases(sg, rng):
     trilinear = sg.Sampler(min_filter="linear_mipmap_linear")
     linear = sg.Sampler(min_filter="linear")
     nearest = sg.Sampler(min_filter="nearest", mag_filter="nearest")
+    s3, sa = sg.sampler3D(volume, trilinear), sg.sampler2DArray(layers, trilinear)
+    sd, sc = sg.sampler2DShadow(depth, linear), sg.sampler2D(colour, linear)
+    si = sg.isampler2D(sg.IntegerTexture(ints), nearest)
     q = p.copy()
     q[:, 2] *= 8
     from softgl.testing import llvmpipe_texture as O
     return p, [
         ("sampler3D trilinear", "sampler3D", "textureLod(tex, p.xyz, p.w * 4.0)",
-         lambda: sg.textureLod(sg.sampler3D(volume, trilinear), p[:, :3], p[:, 3:] * 4),
+         lambda: sg.textureLod(s3, p[:, :3], p[:, 3:] * 4),
          (O.GL_TEXTURE_3D, [volume.level(d) for d in range(volume.n_levels)], "f", None), trilinear, p),
         ("sampler2DArray trilinear", "sampler2DArray", "textureLod(tex, p.xyz, p.w * 4.0)",
-         lambda: sg.textureLod(sg.sampler2DArray(layers, trilinear), q[:, :3], q[:, 3:] * 4),
+         lambda: sg.textureLod(sa, q[:, :3], q[:, 3:] * 4),
          (O.GL_TEXTURE_2D_ARRAY, [np.stack([t.level(d) for t in layers.layers]) for d in range(layers.n_levels)],
           "f", None), trilinear, q),
         ("sampler2DShadow linear", "sampler2DShadow", "vec4(texture(tex, p.xyz))",
-         lambda: sg.texture_shadow(sg.sampler2DShadow(depth, linear), p[:, :3]),
+         lambda: sg.texture_shadow(sd, p[:, :3]),
          (O.GL_TEXTURE_2D, [depth.level(0)[..., :1]], "depth", 0x0203), linear, p),
         ("textureGather", "sampler2D", "textureGather(tex, p.xy, 1)",
-         lambda: sg.textureGather(sg.sampler2D(colour, linear), p[:, :2], 1),
+         lambda: sg.textureGather(sc, p[:, :2], 1),
          (O.GL_TEXTURE_2D, [colour.level(0)], "f", None), linear, p),
         ("isampler2D nearest", "isampler2D", "vec4(texture(tex, p.xy))",
-         lambda: sg.texture(sg.isampler2D(sg.IntegerTexture(ints), nearest), p[:, :2]),
+         lambda: sg.texture(si, p[:, :2]),
          (O.GL_TEXTURE_2D, [ints], "i", None), nearest, p),
     ]
 
