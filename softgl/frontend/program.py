@@ -7,6 +7,7 @@ invocations at once, and hand back ``gl_Position`` and the varyings, or the colo
 """
 from __future__ import annotations
 
+import importlib
 import re
 import traceback
 from dataclasses import dataclass, field
@@ -103,6 +104,7 @@ def _value(t: GType, raw, name: str):
     flat sequences of C*R numbers are column-major, as glUniformMatrix takes by default.
     """
     if t.is_sampler and not t.dims:
+        _check_target(name, t.name, raw)
         return raw
     if t.is_struct and not t.dims:
         if not isinstance(raw, dict):
@@ -124,6 +126,19 @@ def _value(t: GType, raw, name: str):
         raise ValueError(f"uniform {name!r}: '{t}' has {int(np.prod(t.value_shape))} "
                          f"components, got shape {a.shape}")
     return convert(a.reshape((1,) + t.value_shape), t.dtype)
+
+
+def _check_target(name: str, glsl_type: str, raw) -> None:
+    """A sampler uniform of one of the further targets (3D, arrays, cube shadow, integer)
+    takes that softgl sampler, and such a sampler no uniform of another type: TypeError."""
+    samplers = importlib.import_module("softgl.texture")         # the package: sg.texture is the function
+    further = (samplers.targets.TargetSampler, samplers.samplerCubeShadow)
+    expected = getattr(samplers, glsl_type, None)
+    if raw is None or not isinstance(expected, type) or not (isinstance(raw, further)
+                                                             or issubclass(expected, further)):
+        return
+    if type(raw) is not expected:
+        raise TypeError(f"uniform {name!r}: a {glsl_type} takes an sg.{glsl_type}, got {type(raw).__name__}")
 
 
 _PATH = re.compile(r"\.(\w+)|\[(\d+)\]")

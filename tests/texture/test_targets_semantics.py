@@ -141,3 +141,19 @@ def test_bad_input_is_named():
     with pytest.raises(ValueError, match=r"P: expected shape \(\.\.\., 4\)"):
         sg.texture_shadow(sg.samplerCubeShadow(sg.TextureCube(np.zeros((6, 2, 2, 1), np.float32)), NEAREST),
                           np.zeros((1, 3), np.float32))
+
+
+def test_a_sampler_uniform_takes_its_own_target():
+    quad = np.float32([[-1, -1, 0, 1], [1, -1, 0, 1], [-1, 1, 0, 1], [1, 1, 0, 1]])
+    vs = "#version 450\nin vec4 a_pos;\nvoid main() { gl_Position = a_pos; }"
+    fs = "#version 450\nuniform sampler3D tex;\nout vec4 color;\nvoid main() { color = texture(tex, vec3(0.5)); }"
+    prog = sg.Program.from_glsl(vs, fs, compile=False)
+    flat = sg.sampler2D(sg.Texture2D(np.zeros((2, 2, 1), np.float32)), LINEAR)
+    with pytest.raises(TypeError, match="uniform 'tex': a sampler3D takes an sg.sampler3D, got sampler2D"):
+        sg.draw(sg.Framebuffer(2, 2), prog, {"a_pos": quad}, indices=np.array([[0, 1, 2], [2, 1, 3]]),
+                uniforms={"tex": flat}, depth_test=False)
+    fb = sg.Framebuffer(2, 2)
+    volume = sg.sampler3D(sg.Texture3D(np.full((2, 2, 2, 1), 0.25, np.float32)), LINEAR)
+    sg.draw(fb, prog, {"a_pos": quad}, indices=np.array([[0, 1, 2], [2, 1, 3]]), uniforms={"tex": volume},
+            depth_test=False)
+    assert (fb.color == np.float32([0.25, 0, 0, 1])).all()
