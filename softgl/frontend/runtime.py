@@ -388,15 +388,16 @@ def texture_query_lod(m, lanes, sampler, coords):
     return merge(m, out, np.zeros_like(out)) if m is not True else out
 
 
-def shadow(m, lanes, sampler, coords, bias=None, lod=None, legacy=False):
+def shadow(m, lanes, sampler, coords, bias=None, lod=None, grads=None, offset=(0, 0), legacy=False):
     """A depth-comparison lookup (softgl.texture.shadow): (N, 1), or the compatibility
     ``shadow2D*`` vec4 of the sampler's depth mode (``legacy``). Where the mask is partial
     every invocation compares (an implicit LOD needs whole quads) and the result merges."""
-    if _traced(m, coords, bias, lod):
+    if _traced(m, coords, bias, lod, *(grads or ())):
         raise Unsupported("depth-comparison lookups in the compiler")
     coords = _broadcast(coords, lanes)
-    r = texture_shadow(sampler, coords, None if bias is None else _broadcast(bias, lanes),
-                       None if lod is None else _broadcast(lod, lanes))
+    each = (lambda x: None if x is None else _broadcast(x, lanes))
+    r = texture_shadow(sampler, coords, each(bias), each(lod),
+                       None if grads is None else tuple(each(g) for g in grads), offset)
     out = depth_mode_vec4(sampler, r) if legacy else r
     return merge(m, out, np.zeros_like(out)) if m is not True else out
 

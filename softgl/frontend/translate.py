@@ -1161,19 +1161,6 @@ class Translator:
             s_, ref = (coords, None) if n == 1 else (f"{coords}[:, 0:1]", f"{coords}[:, 2:3]")
             coords = f"_rt.vector(np.float32, {2 if ref is None else 3}, {s_}, {half}{', ' + ref if ref else ''})"
             projective = False
-        if st.name.endswith("Shadow") and lookup == "textureGather":    # refZ is the third argument
-            return (f"_rt.texture({self.mask}, G._n, 'textureGather', {codes[0]}, {coords}, "
-                    f"({extra[0]},))"), sig.ret
-        if st.name.endswith("Shadow"):     # depth comparison (§8.9.2); shadow*D* give a vec4
-            if projective:
-                coords = f"({coords}[:, 0:3] / {coords}[:, 3:4])"
-            level = "lod" if lookup == "textureLod" else "bias"
-            arg = f", {level}={extra[0]}" if extra else ""
-            return (f"_rt.shadow({self.mask}, G._n, {codes[0]}, {coords}{arg}, "
-                    f"legacy={name.startswith('shadow')})"), sig.ret
-        if projective:                      # divide by the last component (§8.9.2)
-            w, q = _PROJECTED.get(st.name[1:] if st.name[0] in "iu" else st.name, 2), sig.params[1].size - 1
-            coords = f"({coords}[:, 0:{w}] / {coords}[:, {q}:{q + 1}])"
         if offset:                          # a constant expression (§8.9.2): a Python tuple
             k = next(i for i in range(2, len(sig.params)) if sig.params[i].base == "int" and sig.params[i].shape)
             size = sig.params[k].size
@@ -1182,6 +1169,21 @@ class Translator:
                 self.error(f"the offset of {name}() must be a constant ivec{size} expression", e.args[k])
             keywords += f", offset={tuple(value)}"
             extra = extra[:k - 2] + extra[k - 1:]
+        if st.name.endswith("Shadow") and lookup == "textureGather":    # refZ is the third argument
+            return (f"_rt.texture({self.mask}, G._n, 'textureGather', {codes[0]}, {coords}, "
+                    f"({extra[0]},))"), sig.ret
+        if st.name.endswith("Shadow"):     # depth comparison (§8.9.2); shadow*D* give a vec4
+            if projective:
+                coords = f"({coords}[:, 0:3] / {coords}[:, 3:4])"
+            if lookup.startswith("textureGrad"):
+                keywords += f", grads=({extra[0]}, {extra[1]})"
+            elif extra:
+                keywords += f", {'lod' if lookup.startswith('textureLod') else 'bias'}={extra[0]}"
+            return (f"_rt.shadow({self.mask}, G._n, {codes[0]}, {coords}{keywords}, "
+                    f"legacy={name.startswith('shadow')})"), sig.ret
+        if projective:                      # divide by the last component (§8.9.2)
+            w, q = _PROJECTED.get(st.name[1:] if st.name[0] in "iu" else st.name, 2), sig.params[1].size - 1
+            coords = f"({coords}[:, 0:{w}] / {coords}[:, {q}:{q + 1}])"
         if lookup in ("textureGather", "textureGatherOffset") and extra:     # a constant comp (§8.9.4)
             comp = self.fold(e.args[-1])
             if isinstance(comp, bool) or not isinstance(comp, int) or not 0 <= comp <= 3:

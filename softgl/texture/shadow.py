@@ -124,10 +124,12 @@ def _filtered_compare(s, coords, ref, lod=None, grads=None, bias=None, offset=(0
     return np.where(d1 == d2, r1, (F32(1) - frac) * r1 + frac * r2).astype(F32)
 
 
-def texture_shadow(s, P, bias=None, lod=None) -> np.ndarray:
-    """``texture(sampler*Shadow, P [, bias])`` (or ``textureLod`` with ``lod``): (..., 1)
-    float32, the filtered comparisons of clamp(r, 0, 1) with the texels (module docstring).
-    P is (s, t, r) on a sampler2DShadow / sampler1DShadow, (x, y, z, r) on a
+def texture_shadow(s, P, bias=None, lod=None, grads=None, offset=(0, 0)) -> np.ndarray:
+    """``texture(sampler*Shadow, P [, bias])``, or ``textureLod`` with ``lod``,
+    ``textureGrad`` with ``grads`` = (dPdx, dPdy) of the coordinates without r (and the
+    layer), the *Offset functions with a texel ``offset`` (du, dv) (not on cube maps):
+    (..., 1) float32, the filtered comparisons of clamp(r, 0, 1) with the texels (module
+    docstring). P is (s, t, r) on a sampler2DShadow / sampler1DShadow, (x, y, z, r) on a
     samplerCubeShadow, (s, t, layer, r) on a sampler2DArrayShadow."""
     if not isinstance(s, _Compare):
         raise TypeError(f"s: expected a shadow sampler, got {type(s).__name__}")
@@ -138,21 +140,31 @@ def texture_shadow(s, P, bias=None, lod=None) -> np.ndarray:
                          f"{type(s).__name__}, got {P.shape}")
     batch = P.shape[:-1]
     flat = P.reshape(-1, width)
-    ref = s.reference(flat[:, -1], (len(flat),))
-    lods = None if lod is None else np.broadcast_to(np.asarray(lod, F32).reshape(-1), (len(flat),))
-    biases = None if bias is None else np.broadcast_to(np.asarray(bias, F32).reshape(-1), (len(flat),))
+    n = len(flat)
+    ref = s.reference(flat[:, -1], (n,))
+    lods = None if lod is None else np.broadcast_to(np.asarray(lod, F32).reshape(-1), (n,))
+    biases = None if bias is None else np.broadcast_to(np.asarray(bias, F32).reshape(-1), (n,))
+    if isinstance(s, samplerCubeShadow) and any(offset):
+        raise TypeError("offset: GLSL has no texel offsets on cube maps")
+    offset = tuple(int(o) for o in offset)
+    coords = flat[:, :2] if isinstance(s, sampler2DArrayShadow) else flat[:, :-1]
+    if grads is not None:
+        k = coords.shape[1]
+        grads = [np.broadcast_to(coordinates(name, g, k, f"{type(s).__name__}'s derivatives"),
+                                 batch + (k,)).reshape(-1, k) for name, g in zip(("dPdx", "dPdy"), grads)]
     if isinstance(s, sampler2DArrayShadow):
-        _, st, layer = s._split("P", P[..., :3])
-        grads = None if lods is not None else implicit_derivatives(st)     # over whole quads
-        lods = np.zeros(len(flat), F32) if lods is None and grads is None else lods
+        layer = s._split("P", P[..., :3])[2]
+        if grads is None and lods is None:
+            grads = implicit_derivatives(coords)                # over whole quads, before the layers
+            lods = np.zeros(n, F32) if grads is None else None
 
         def run(layer_sampler, idx):
             pick = (lambda a: None if a is None else a[idx])
-            return _filtered_compare(layer_sampler, st[idx], ref[idx], pick(lods),
-                                     None if grads is None else [g[idx] for g in grads], pick(biases))[:, None]
+            return _filtered_compare(layer_sampler, coords[idx], ref[idx], pick(lods),
+                                     None if grads is None else [g[idx] for g in grads], pick(biases),
+                                     offset)[:, None]
         return s._each_layer(batch, layer, run, width=1)
-    out = _filtered_compare(s, flat[:, :-1], ref, lods, None, biases)
-    return out.reshape(batch + (1,))
+    return _filtered_compare(s, coords, ref, lods, grads, biases, offset).reshape(batch + (1,))
 
 
 def depth_mode_vec4(s, r) -> np.ndarray:

@@ -4,7 +4,8 @@ The same fragment shader source runs on both; each pixel reads its coordinates f
 float data texture with texelFetch (exact on both), so the implicit LOD of texture() and
 textureQueryLod comes from the same per-quad differences. Measured: textureQueryLod
 within 1e-3 of llvmpipe with approximate_lod (its y with a lod bias differs by 8e-4,
-else by 5e-7); lookups within LINEAR_TOL (cube maps CUBE_TOL); integer and gather results exact. In the
+else by 5e-7); lookups, implicit-LOD ones included (approximate_lod), within LINEAR_TOL
+(cube maps CUBE_TOL); integer and gather results exact. In the
 compiled path a shader with these samplers runs eagerly with one CompileFallbackWarning.
 """
 import warnings
@@ -107,8 +108,7 @@ def test_filtered_shadow_in_glsl():
                          sg.sampler2DShadow(depth, smp, compare_func="lequal"),
                          (O.RawTexture(O.GL_TEXTURE_2D, levels, "depth", compare=0x0203), smp),
                          _coordinates(3, 0.0, 1.0))
-    # a filtered comparison is a blend of 0s and 1s: llvmpipe's approximate LOD moves it a little
-    assert np.abs(ours[..., 0] - theirs[..., 0]).max() <= 0.02
+    assert np.abs(ours[..., 0] - theirs[..., 0]).max() <= LINEAR_TOL
     assert (ours[..., 1:] == theirs[..., 1:]).all()
 
 
@@ -197,3 +197,15 @@ def test_texel_fetch_with_a_level_per_fragment():
     ours, theirs = _both("sampler2DArray", expr, sg.sampler2DArray(layers, smp),
                          (O.RawTexture(O.GL_TEXTURE_2D_ARRAY, levels), smp), _coordinates(3, 0.0, 1.0))
     assert (ours == theirs).all()
+
+
+def test_shadow_offsets_and_derivatives_in_glsl():
+    depth = sg.Texture2D(RNG.random((16, 16, 1)).astype(np.float32), mipmaps=True)
+    levels = [depth.level(d)[..., :1] for d in range(depth.n_levels)]
+    smp = sg.Sampler(min_filter="linear_mipmap_linear", approximate_lod=True)
+    expr = ("vec4(textureOffset(tex, p.xyz, ivec2(1, -2)), textureLodOffset(tex, p.xyz, p.w * 3.0, ivec2(0, 3)), "
+            "textureGrad(tex, p.xyz, vec2(p.w, 0.0) * 0.1, vec2(0.0, 0.05)), textureProjLod(tex, p * 2.0, 1.5))")
+    ours, theirs = _both("sampler2DShadow", expr, sg.sampler2DShadow(depth, smp, compare_func="gequal"),
+                         (O.RawTexture(O.GL_TEXTURE_2D, levels, "depth", compare=0x0206), smp),
+                         _coordinates(3, 0.0, 1.0))
+    assert np.abs(ours - theirs).max() <= LINEAR_TOL

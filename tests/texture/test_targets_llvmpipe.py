@@ -5,7 +5,9 @@ Measured (these tests assert it): NEAREST lookups, texelFetch, textureSize, gath
 textures and arrays, integer lookups and depth comparisons under NEAREST filters equal
 llvmpipe's exactly; LINEAR blends (3D trilinear, arrays, filtered depth comparison,
 cube gathers whose corner taps are means) are within LINEAR_TOL = 5e-7. textureGrad
-with a mipmapped filter differs by llvmpipe's approximate LOD (< 0.05, as for 2D).
+with a mipmapped filter differs by llvmpipe's approximate LOD (< 0.05, as for 2D); with
+Sampler(approximate_lod=True) it is within LINEAR_TOL on 3D textures and depth
+comparisons too (cube maps 1e-6).
 Known llvmpipe deviations kept out of the comparison, each tested against the spec in
 test_targets_semantics.py: an integer texture with min filter NEAREST selects levels as
 NEAREST_MIPMAP_NEAREST would on llvmpipe (GL reads the base level); an incomplete integer
@@ -14,6 +16,8 @@ texture reads (0, 0, 0, 0) from texelFetch and the bits of 1.0f as alpha on llvm
 llvmpipe whatever the wrap mode (GL wraps per face: REPEAT differs on 15 % of random
 lookups), so the cube gathers here use CLAMP_TO_EDGE, what cube maps are used with.
 """
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -60,6 +64,8 @@ def test_3d_grad_offset_fetch_size(gl):
     dx, dy = (RNG.normal(0, 0.05, (N, 3)).astype(np.float32) for _ in "xy")
     grad = O.sample_target(gl, "sampler3D", O.GL_TEXTURE_3D, VOLUME_LEVELS, smp, P, dx=dx, dy=dy, call="grad")
     assert np.abs(sg.textureGrad(s, P, dx, dy) - grad).max() < 0.05
+    approximate = sg.sampler3D(VOLUME, dataclasses.replace(smp, approximate_lod=True))     # llvmpipe's LOD
+    _check(sg.textureGrad(approximate, P, dx, dy), grad, False)
     lod = RNG.uniform(-1, 4, N).astype(np.float32)
     call = "textureLodOffset(tex, in_p, in_lod, ivec3(1, -2, 3))"
     _check(sg.textureLodOffset(s, P, lod[:, None], np.array([1, -2, 3])),
@@ -261,3 +267,28 @@ def test_incomplete_integer_texture_reads_what_gl_says(gl):
     ours = sg.texture(s, P)
     assert (ours[:, :3] == 0).all() and (ours[:, 3] == 1).all()
     assert (theirs[:, :3] == 0).all()            # llvmpipe's alpha is the bits of 1.0f (module note)
+
+
+def test_depth_comparison_with_offsets_and_derivatives(gl):
+    smp = sg.Sampler(min_filter="linear_mipmap_linear", mag_filter="linear", approximate_lod=True)
+    s = sg.sampler2DShadow(DEPTH, smp, compare_func="lequal")
+    P = RNG.uniform(-0.5, 1.5, (N, 3)).astype(np.float32)
+    lod = RNG.uniform(-1, 4, N).astype(np.float32)
+    dx, dy = (RNG.normal(0, 0.1, (N, 2)).astype(np.float32) for _ in "xy")
+
+    def oracle(call, **kw):
+        return O.sample_target(gl, "sampler2DShadow", O.GL_TEXTURE_2D, DEPTH_LEVELS, smp, P, texels="depth",
+                               compare=0x0203, call=f"vec4({call})", **kw)[:, 0]
+    _check(sg.texture_shadow(s, P, lod=lod[:, None], offset=(2, -3))[:, 0],
+           oracle("textureLodOffset(tex, in_p, in_lod, ivec2(2, -3))", lod=lod), False)
+    ours = sg.texture_shadow(s, P, grads=(dx, dy), offset=(-1, 1))[:, 0]          # approximate_lod: llvmpipe's
+    _check(ours, oracle("textureGradOffset(tex, in_p, in_dx, in_dy, ivec2(-1, 1))", dx=dx, dy=dy), False)
+    cube = sg.TextureCube(RNG.random((6, 8, 8, 1)).astype(np.float32), mipmaps=True)
+    levels = [np.stack([cube.level(d, f)[..., :1] for f in range(6)]) for d in range(cube.n_levels)]
+    Q = RNG.normal(size=(N, 4)).astype(np.float32)
+    Q[:, 3] = RNG.uniform(0, 1, N)
+    cx, cy = (RNG.normal(0, 0.1, (N, 3)).astype(np.float32) for _ in "xy")
+    ours = sg.texture_shadow(sg.samplerCubeShadow(cube, smp, compare_func="less"), Q, grads=(cx, cy))[:, 0]
+    theirs = O.sample_target(gl, "samplerCubeShadow", O.GL_TEXTURE_CUBE_MAP, levels, smp, Q, dx=cx, dy=cy,
+                             texels="depth", compare=0x0201, call="vec4(textureGrad(tex, in_p, in_dx, in_dy))")
+    assert np.abs(ours - theirs[:, 0]).max() <= 1e-6
