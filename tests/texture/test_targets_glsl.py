@@ -97,7 +97,7 @@ def test_3d_texture_with_implicit_lod_and_bias():
                  "textureProj(tex, vec4(p.xyz, 1.0) * 2.0)"):
         ours, theirs = _both("sampler3D", expr, sg.sampler3D(volume, smp), (O.RawTexture(O.GL_TEXTURE_3D, levels), smp),
                              _coordinates())
-        assert np.abs(ours - theirs).max() <= 1e-5, expr
+        assert np.abs(ours - theirs).max() <= LINEAR_TOL, expr
 
 
 def test_filtered_shadow_in_glsl():
