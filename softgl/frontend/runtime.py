@@ -353,13 +353,14 @@ def texture(m, lanes, function, sampler, coords, extra=(), offset=None, bias=Non
             extra = (int(levels[0]),)
         elif _traced(m, coords, *extra):
             raise Unsupported("texelFetch with a level that differs per invocation")
-    traced = _traced(m, coords, bias, *extra)
+    traced = _traced(m, coords, bias, comp, *extra)
     if traced and (isinstance(sampler, TargetSampler) or fn.__module__ != _lookup.__name__):
         raise Unsupported(f"{function}() on a {type(sampler).__name__} in the compiler")
     if not traced:
         coords = _broadcast(coords, lanes)
         extra = [e if isinstance(e, int) else _broadcast(e, lanes) for e in extra]
         bias = None if bias is None else _broadcast(bias, lanes)
+        comp = comp if comp is None or isinstance(comp, int) else _broadcast(comp, lanes)   # a shadow refZ
     fixed = {k: v for k, v in (("offset", offset), ("bias", bias), ("comp", comp)) if v is not None}
     implicit = function in ("texture", "textureOffset") and (traced or _glsl.in_fragment_stage())
     zero = None if traced else np.zeros((lanes, 4), getattr(sampler, "result_dtype", np.float32))
@@ -375,7 +376,8 @@ def texture(m, lanes, function, sampler, coords, extra=(), offset=None, bias=Non
     out = zero
     idx = np.flatnonzero(_broadcast(m, lanes))
     if idx.size:
-        at = {k: (v[idx] if k == "bias" else v) for k, v in fixed.items()}
+        at = {k: (v[idx] if k == "bias" or (k == "comp" and not isinstance(v, int)) else v)
+              for k, v in fixed.items()}
         out[idx] = fn(sampler, coords[idx], *[e if isinstance(e, int) else e[idx] for e in extra], **at)
     return out
 

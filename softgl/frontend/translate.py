@@ -1169,9 +1169,9 @@ class Translator:
                 self.error(f"the offset of {name}() must be a constant ivec{size} expression", e.args[k])
             keywords += f", offset={tuple(value)}"
             extra = extra[:k - 2] + extra[k - 1:]
-        if st.name.endswith("Shadow") and lookup == "textureGather":    # refZ is the third argument
-            return (f"_rt.texture({self.mask}, G._n, 'textureGather', {codes[0]}, {coords}, "
-                    f"({extra[0]},))"), sig.ret
+        if st.name.endswith("Shadow") and lookup.startswith("textureGather"):    # refZ: the third argument
+            return (f"_rt.texture({self.mask}, G._n, {lookup!r}, {codes[0]}, {coords}, (){keywords}, "
+                    f"comp={extra[0]})"), sig.ret
         if st.name.endswith("Shadow"):     # depth comparison (§8.9.2); shadow*D* give a vec4
             if projective:
                 coords = f"({coords}[:, 0:3] / {coords}[:, 3:4])"

@@ -209,3 +209,14 @@ def test_shadow_offsets_and_derivatives_in_glsl():
                          (O.RawTexture(O.GL_TEXTURE_2D, levels, "depth", compare=0x0206), smp),
                          _coordinates(3, 0.0, 1.0))
     assert np.abs(ours - theirs).max() <= LINEAR_TOL
+
+
+def test_shadow_gather_offset_under_a_branch():
+    layers = RNG.random((3, 8, 8, 1)).astype(np.float32)
+    smp = sg.Sampler(min_filter="linear", mag_filter="linear")
+    expr = "p.w > 0.5 ? textureGatherOffset(tex, p.xyz, p.w - 0.25, ivec2(-2, 1)) : vec4(0.5)"
+    p = _coordinates(3, 0.0, 1.0)
+    p[..., 2] = RNG.uniform(-0.5, 2.5, (H, W))
+    ours, theirs = _both("sampler2DArrayShadow", expr, sg.sampler2DArrayShadow(sg.Texture2DArray(layers), smp),
+                         (O.RawTexture(O.GL_TEXTURE_2D_ARRAY, [layers], "depth", compare=0x0203), smp), p)
+    assert (ours == theirs).all()
