@@ -15,29 +15,35 @@ from .sampler import Sampler
 from .textures import Texture2D, TextureCube
 
 
+def checked_binding(texture, sampler, texture_type) -> Sampler:
+    """The Sampler (GL's defaults for None) that binds ``texture`` complete (§8.17: a
+    mipmap filter needs the chain down from the base level's largest axis), else
+    TypeError / ValueError naming the argument."""
+    if not isinstance(texture, texture_type):
+        raise TypeError(f"texture: expected a {texture_type.__name__}, got {type(texture).__name__}")
+    sampler = Sampler() if sampler is None else sampler
+    if not isinstance(sampler, Sampler):
+        raise TypeError(f"sampler: expected a softgl Sampler or None, got {type(sampler).__name__}")
+    base = sampler.base_level
+    if base >= texture.n_levels:
+        raise ValueError(f"sampler: base_level {base} but the texture has {texture.n_levels} levels")
+    needed = min(base + full_chain_length(int(max(texture.sizes[base])), 1) - 1, sampler.max_level)
+    if sampler.uses_mipmaps and needed > texture.n_levels - 1:
+        default = (" (GL's default min_filter, used when no Sampler is given or it sets none)"
+                   if sampler.min_filter == Sampler().min_filter else "")
+        raise ValueError(
+            f"min_filter {NAMES[sampler.min_filter]!r}{default} needs mip levels {base}..{needed} but the "
+            f"texture has levels 0..{texture.n_levels - 1} (missing {texture.n_levels}..{needed}): "
+            f"build it with mipmaps=True, give the levels, or pass "
+            f"sg.Sampler(min_filter=sg.LINEAR) for a texture without mipmaps")
+    return sampler
+
+
 class _BoundSampler:
     texture_type: type = object
 
     def __init__(self, texture, sampler: Sampler | None = None):
-        kind = self.texture_type.__name__
-        if not isinstance(texture, self.texture_type):
-            raise TypeError(f"texture: expected a {kind}, got {type(texture).__name__}")
-        sampler = Sampler() if sampler is None else sampler
-        if not isinstance(sampler, Sampler):
-            raise TypeError(f"sampler: expected a softgl Sampler or None, got {type(sampler).__name__}")
-        base = sampler.base_level
-        if base >= texture.n_levels:
-            raise ValueError(f"sampler: base_level {base} but the texture has {texture.n_levels} levels")
-        wb, hb = texture.sizes[base]
-        needed = min(base + full_chain_length(int(wb), int(hb)) - 1, sampler.max_level)
-        if sampler.uses_mipmaps and needed > texture.n_levels - 1:
-            default = (" (GL's default min_filter, used when no Sampler is given or it sets none)"
-                       if sampler.min_filter == Sampler().min_filter else "")
-            raise ValueError(
-                f"min_filter {NAMES[sampler.min_filter]!r}{default} needs mip levels {base}..{needed} but the "
-                f"texture has levels 0..{texture.n_levels - 1} (missing {texture.n_levels}..{needed}): "
-                f"build it with mipmaps=True, give the levels, or pass "
-                f"sg.Sampler(min_filter=sg.LINEAR) for a texture without mipmaps")
+        sampler = checked_binding(texture, sampler, self.texture_type)
         self.texture, self.sampler = texture, sampler
         self.last_level = min(texture.n_levels - 1, sampler.max_level)
         self.state = pack(texture, sampler, self.last_level)

@@ -22,9 +22,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..enums import NAMES
 from . import lod as _lod
 from . import lookup as _lookup
+from .binding import checked_binding
 from .filter_reference import _texel_space
 from .formats import image_format
 from .mipmaps import full_chain_length, tap_weights
@@ -139,19 +139,7 @@ class sampler3D(TargetSampler):  # noqa: N801  (GLSL's name)
     coords = 3
 
     def __init__(self, texture, sampler: Sampler | None = None):
-        if not isinstance(texture, Texture3D):
-            raise TypeError(f"texture: expected a Texture3D, got {type(texture).__name__}")
-        sampler = Sampler() if sampler is None else sampler
-        if not isinstance(sampler, Sampler):
-            raise TypeError(f"sampler: expected a softgl Sampler or None, got {type(sampler).__name__}")
-        base = sampler.base_level
-        if base >= texture.n_levels:
-            raise ValueError(f"sampler: base_level {base} but the texture has {texture.n_levels} levels")
-        needed = min(base + full_chain_length(int(texture.sizes[base].max()), 1) - 1, sampler.max_level)
-        if sampler.uses_mipmaps and needed > texture.n_levels - 1:
-            raise ValueError(f"min_filter {NAMES[sampler.min_filter]!r} needs mip levels {base}..{needed} but "
-                             f"the texture has levels 0..{texture.n_levels - 1}: build it with mipmaps=True, "
-                             f"give the levels, or pass sg.Sampler(min_filter=sg.LINEAR)")
+        sampler = checked_binding(texture, sampler, Texture3D)
         self.texture, self.sampler = texture, sampler
         self.last_level = min(texture.n_levels - 1, sampler.max_level)
         self.lookups = 0

@@ -131,7 +131,8 @@ def test_texture_size_every_target(kind, size):
                                    O.GL_TEXTURE_2D_ARRAY, [np.zeros((3, 8 >> d or 1, 16 >> d, 4)) for d in range(5)]),
                 "samplerCubeArray": (sg.samplerCubeArray(sg.TextureCubeArray(np.zeros((2, 6, 8, 8, 1), np.float32),
                                                                              mipmaps=True)),
-                                     O.GL_TEXTURE_CUBE_MAP_ARRAY, [np.zeros((12, 8 >> d, 8 >> d, 4)) for d in range(4)]),
+                                     O.GL_TEXTURE_CUBE_MAP_ARRAY,
+                                     [np.zeros((12, 8 >> d, 8 >> d, 4)) for d in range(4)]),
                 "usampler2D": (sg.usampler2D(sg.IntegerTexture([np.zeros((8 >> d or 1, 16 >> d, 1), np.uint8)
                                                                  for d in range(5)]), NEAREST),
                                O.GL_TEXTURE_2D, [np.zeros((8 >> d or 1, 16 >> d, 4)) for d in range(5)])}

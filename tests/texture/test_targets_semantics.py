@@ -118,7 +118,7 @@ def test_bad_input_is_named():
         sg.Texture2DArray(np.zeros((4, 4, 1), np.float32))
     with pytest.raises(ValueError, match=r"volume\[1\]: expected \(D, H, W\)"):
         sg.Texture3D([np.zeros((4, 4, 4, 1), np.float32), np.zeros((1, 2, 2, 1), np.float32)])
-    with pytest.raises(ValueError, match="min_filter 'nearest_mipmap_linear' needs mip levels"):
+    with pytest.raises(ValueError, match=r"min_filter 'nearest_mipmap_linear' \(GL's default.*needs mip levels"):
         sg.sampler3D(sg.Texture3D(np.zeros((2, 2, 2, 1), np.float32)))
     s = sg.sampler3D(sg.Texture3D(np.zeros((2, 2, 2, 1), np.float32)), NEAREST)
     with pytest.raises(ValueError, match=r"P: expected shape \(\.\.\., 3\) for a sampler3D"):
