@@ -405,7 +405,7 @@ def shadow(m, lanes, sampler, coords, bias=None, lod=None, grads=None, offset=(0
 
 
 def texture_size(sampler, lod):
-    """textureSize(sampler, lod) as a uniform ivec2 (1, 2) (§8.9.1)."""
+    """textureSize(sampler, lod) as a uniform ivec2 / ivec3 (1, 2 | 3) (§8.9.1)."""
     lod = int(np.asarray(lod).reshape(-1)[0])
     return np.asarray(_lookup.textureSize(sampler, lod), np.int32).reshape(1, -1)
 
