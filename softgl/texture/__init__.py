@@ -2,6 +2,8 @@
 
 Two paths, one semantics: ``filter_reference`` (numpy, reads like the spec) and
 ``kernels`` (numba, the default); ``softgl.use_backend("numpy")`` selects the reference.
+The further targets (``texture3d``, ``arrays``, ``integer``, ``shadow``, ``gather``,
+``query``) sample in numpy; arrays and integer textures do so through the 2D / cube paths.
 """
 from .arrays import Texture2DArray, TextureCubeArray, sampler2DArray, samplerCubeArray
 from .binding import sampler1D, sampler2D, samplerCube

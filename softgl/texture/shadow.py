@@ -113,14 +113,21 @@ def _filtered_compare(s, coords, ref, lod=None, grads=None, bias=None, offset=(0
     border = np.asarray(tex.format.decode_border(smp.border_color), F32)
 
     def level(d):
-        rows, alpha, beta = footprint.linear_rows(tex, smp, face, d, ss, tt, offset)
-        taps = s.compare_depths(ref, footprint.values(tex, rows, border)[..., 0])[..., None]
-        blended = footprint.bilinear(footprint.fill_corners(taps, rows), alpha, beta)[:, 0]
-        near = s.compare_depths(ref, footprint.values(tex, footprint.nearest_rows(
-            tex, smp, face, d, ss, tt, offset), border)[..., 0])
-        return np.where(linear, blended, near)
-    r1, r2 = level(d1), level(d2)
+        out = np.empty(len(coords), F32)
+        if linear.any():
+            rows, alpha, beta = footprint.linear_rows(tex, smp, face, d, ss, tt, offset)
+            taps = s.compare_depths(ref, footprint.values(tex, rows, border)[..., 0])[..., None]
+            out[:] = footprint.bilinear(footprint.fill_corners(taps, rows), alpha, beta)[:, 0]
+        if not linear.all():
+            near = s.compare_depths(ref, footprint.values(tex, footprint.nearest_rows(
+                tex, smp, face, d, ss, tt, offset), border)[..., 0])
+            out[:] = np.where(linear, out, near)
+        return out
+    r1 = level(d1)
     s.lookups += len(coords)
+    if (d1 == d2).all():                       # one level each: nothing to blend
+        return r1
+    r2 = level(d2)
     return np.where(d1 == d2, r1, (F32(1) - frac) * r1 + frac * r2).astype(F32)
 
 

@@ -117,8 +117,13 @@ def sample_level(tex, smp, level, s, t, r, linear, border, offset=(0, 0, 0)) -> 
     def texel(ii, jj, kk):
         i, j, k = (wrap(x, sizes[:, a], modes[a]) for a, x in enumerate((ii, jj, kk)))
         return _fetch(tex, level, i, j, k, border)
+    out = np.empty((len(level), 4), F32)
+    if not linear.all():
+        with np.errstate(all="ignore"):
+            out[:] = texel(*(np.floor(x).astype(np.int64) for x in (u, v, w)))
+    if not linear.any():
+        return out
     with np.errstate(all="ignore"):
-        nearest = texel(*(np.floor(x).astype(np.int64) for x in (u, v, w)))
         low = [x - F32(0.5) for x in (u, v, w)]
         fl = [np.floor(x) for x in low]
         a, b, c = ((x - f)[:, None] for x, f in zip(low, fl))
@@ -129,7 +134,7 @@ def sample_level(tex, smp, level, s, t, r, linear, border, offset=(0, 0, 0)) -> 
         t00, t10, t01, t11 = (texel(i0 + di, j0 + dj, kk) for di, dj in ((0, 0), (1, 0), (0, 1), (1, 1)))
         return (one - a) * (one - b) * t00 + a * (one - b) * t10 + (one - a) * b * t01 + a * b * t11
     trilinear = (one - c) * slice_at(k0) + c * slice_at(k0 + 1)
-    return np.where(linear[:, None], trilinear, nearest).astype(F32)
+    return np.where(linear[:, None], trilinear, out).astype(F32)
 
 
 class sampler3D(TargetSampler):  # noqa: N801  (GLSL's name)
@@ -181,9 +186,11 @@ class sampler3D(TargetSampler):  # noqa: N801  (GLSL's name)
         border = np.asarray(tex.format.decode_border(smp.border_color), F32)
         s, t, r = flat[:, 0], flat[:, 1], flat[:, 2]
         tau1 = sample_level(tex, smp, d1, s, t, r, linear, border, offset)
+        self.lookups += len(flat)
+        if (d1 == d2).all():                   # one level each: nothing to blend
+            return tau1.reshape(tuple(batch) + (4,))
         tau2 = sample_level(tex, smp, d2, s, t, r, linear, border, offset)
         f = frac[:, None]
-        self.lookups += len(flat)
         out = np.where(d1[:, None] == d2[:, None], tau1, (F32(1) - f) * tau1 + f * tau2)
         return out.astype(F32).reshape(tuple(batch) + (4,))
 
