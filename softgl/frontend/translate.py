@@ -1142,8 +1142,9 @@ class Translator:
             self.error(f"{name}({st.name}, ...) takes a {wants} coordinate, got '{types[1]}'", e.args[1])
         sig = self.overload(e, BUILTINS[name], types, repr)
         codes = [self.coerce(c, t, p, a, "argument") for (c, t), p, a in zip(args, sig.params, e.args)]
-        if name == "textureSize":
-            return f"_rt.texture_size({codes[0]}, {codes[1]})", sig.ret
+        if name == "textureSize":           # a 1D texture's is its width (a 2D texture one texel high)
+            width = "[:, 0:1]" if st.name.startswith("sampler1D") else ""
+            return f"_rt.texture_size({codes[0]}, {codes[1]}){width}", sig.ret
         if name == "textureQueryLevels":
             return f"_rt.texture_levels({codes[0]})", sig.ret
         if name == "textureQueryLod":
@@ -1152,7 +1153,9 @@ class Translator:
             return f"_rt.texture_query_lod({self.mask}, G._n, {codes[0]}, {codes[1]})", sig.ret
         lookup, projective, offset = _TEXTURE[name]
         coords, extra, keywords = codes[1], codes[2:], ""
-        if st.name.startswith("sampler1D"):     # a 1D texture is 2D one texel high: (s, 0.5)
+        if st.name == "sampler1D" and lookup == "texelFetch":       # texel (i, 0) of the 2D texture
+            coords = f"_rt.vector(np.int32, 2, {coords}, {self.constant(np.int32([[0]]))})"
+        elif st.name.startswith("sampler1D"):     # a 1D texture is 2D one texel high: (s, 0.5)
             half = self.constant(np.float32([[0.5]]))
             n = sig.params[1].size
             if projective:

@@ -154,7 +154,7 @@ def sample_cube(ctx, levels, smp, p, lod=None, dx=None, dy=None, call="lod"):
 
 
 # ----- further targets (3D, arrays, depth compare, integer) through raw GL calls -----
-GL_TEXTURE_3D, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP_ARRAY = 0x806F, 0x8C1A, 0x9009
+GL_TEXTURE_1D, GL_TEXTURE_3D, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP_ARRAY = 0x0DE0, 0x806F, 0x8C1A, 0x9009
 _COMPARE_MODE, _COMPARE_FUNC, _COMPARE_REF_TO_TEXTURE = 0x884C, 0x884D, 0x884E
 #: texel dtype -> (internal format, format, type) of glTexImage*
 _FORMATS = {"f": (0x8814, _GL_RGBA, _GL_FLOAT), "i": (0x8D82, 0x8D99, 0x1404),
@@ -175,6 +175,7 @@ def _raw():
         return ctypes.CFUNCTYPE(None, *args)(egl.eglGetProcAddress(name))
     return {"gen": fn(b"glGenTextures", i, p), "delete": fn(b"glDeleteTextures", i, p),
             "bind": fn(b"glBindTexture", u, u), "active": fn(b"glActiveTexture", u),
+            "image1d": fn(b"glTexImage1D", u, i, i, i, i, u, u, p),
             "image2d": fn(b"glTexImage2D", u, i, i, i, i, i, u, u, p),
             "image3d": fn(b"glTexImage3D", u, i, i, i, i, i, i, u, u, p),
             "Iiv": fn(b"glTexParameterIiv", u, u, p), "Iuiv": fn(b"glTexParameterIuiv", u, u, p),
@@ -192,7 +193,7 @@ class RawTexture:
     """A GL texture object of any target made with glTexImage2D / 3D; ``use(0)`` binds it.
 
     ``levels`` [(D, H, W, 4) ...] for 3D and array targets (a cube map array's layer-faces
-    as D = 6 * layers), [(H, W, 4)] for 2D, [(6, S, S, 4)] for a cube map; ``kind`` "f"
+    as D = 6 * layers), [(H, W, 4)] for 2D, [(W, 4)] for 1D, [(6, S, S, 4)] for a cube map; ``kind`` "f"
     (RGBA32F), "i" (RGBA32I), "u" (RGBA32UI) or "depth" (DEPTH_COMPONENT32F, one channel,
     compare mode on with ``compare`` the GL compare function, e.g. 0x0203 for LEQUAL)."""
 
@@ -210,7 +211,9 @@ class RawTexture:
         dtype = {"i": np.int32, "u": np.uint32}.get(kind, np.float32)
         for d, lv in enumerate(levels):
             a = np.ascontiguousarray(lv, dtype)
-            if target == GL_TEXTURE_2D:
+            if target == GL_TEXTURE_1D:
+                gl["image1d"](target, d, internal, a.shape[0], 0, fmt, typ, a.ctypes.data)
+            elif target == GL_TEXTURE_2D:
                 gl["image2d"](target, d, internal, a.shape[1], a.shape[0], 0, fmt, typ, a.ctypes.data)
             elif target == GL_TEXTURE_CUBE_MAP:
                 for f in range(6):

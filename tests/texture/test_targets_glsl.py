@@ -221,3 +221,14 @@ def test_shadow_gather_offset_under_a_branch():
     ours, theirs = _both("sampler2DArrayShadow", expr, sg.sampler2DArrayShadow(sg.Texture2DArray(layers), smp),
                          (O.RawTexture(O.GL_TEXTURE_2D_ARRAY, [layers], "depth", compare=0x0203), smp), p)
     assert (ours == theirs).all()
+
+
+def test_1d_texel_fetch_and_size():
+    row = sg.Texture2D(RNG.random((1, 16, 4)).astype(np.float32), mipmaps=True)
+    smp = sg.Sampler(min_filter="nearest_mipmap_nearest", mag_filter="nearest")
+    expr = ("texelFetch(tex, int(p.x * 16.0), int(p.w * 6.0) - 1) "
+            "+ vec4(textureSize(tex, 1), textureSize(tex, 3), textureQueryLevels(tex), 0.0)")
+    ours, theirs = _both("sampler1D", expr, sg.sampler1D(row, smp),
+                         (O.RawTexture(O.GL_TEXTURE_1D, [row.level(d)[0] for d in range(row.n_levels)]), smp),
+                         _coordinates(2, 0.0, 1.0))
+    assert (ours == theirs).all()
