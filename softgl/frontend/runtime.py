@@ -405,9 +405,15 @@ def shadow(m, lanes, sampler, coords, bias=None, lod=None, grads=None, offset=(0
 
 
 def texture_size(sampler, lod):
-    """textureSize(sampler, lod) as a uniform ivec2 / ivec3 (1, 2 | 3) (§8.9.1)."""
-    lod = int(np.asarray(lod).reshape(-1)[0])
-    return np.asarray(_lookup.textureSize(sampler, lod), np.int32).reshape(1, -1)
+    """textureSize(sampler, lod) (§8.9.1): a uniform ivec2 / ivec3 (1, 2 | 3), or one per
+    invocation (N, 2 | 3) where the level differs per invocation."""
+    if _traced(lod):
+        raise Unsupported("textureSize with a level that differs per invocation")
+    levels = np.asarray(lod).reshape(-1)
+    sizes = {int(d): np.asarray(_lookup.textureSize(sampler, int(d)), np.int32) for d in np.unique(levels)}
+    if len(sizes) == 1:
+        return next(iter(sizes.values())).reshape(1, -1)
+    return np.stack([sizes[int(d)] for d in levels])
 
 
 def texture_levels(sampler):

@@ -7,6 +7,8 @@ within 1e-3 of llvmpipe with approximate_lod (its y with a lod bias differs by 8
 else by 5e-7); lookups, implicit-LOD ones included (approximate_lod), within LINEAR_TOL
 (cube maps CUBE_TOL); integer and gather results exact. In the
 compiled path a shader with these samplers runs eagerly with one CompileFallbackWarning.
+llvmpipe's textureSize takes one level per 4x4 fragment block; GLSL's (and softgl's) is
+per invocation.
 """
 import warnings
 
@@ -232,3 +234,21 @@ def test_1d_texel_fetch_and_size():
                          (O.RawTexture(O.GL_TEXTURE_1D, [row.level(d)[0] for d in range(row.n_levels)]), smp),
                          _coordinates(2, 0.0, 1.0))
     assert (ours == theirs).all()
+
+
+def test_texture_size_with_a_level_per_fragment():
+    layers = sg.Texture2DArray(np.zeros((3, 16, 32, 1), np.float32), mipmaps=True)
+    levels = [np.zeros((3, 16 >> d or 1, 32 >> d, 4), np.float32) for d in range(layers.n_levels)]
+    expr = "vec4(textureSize(tex, int(p.w * 5.0)), 1.0)"
+    p = _coordinates(2, 0.0, 0.99)
+    # llvmpipe takes one level per 4x4 fragment block (its first lane's): compare there
+    p[..., 3] = p[::4, ::4, 3].repeat(4, 0).repeat(4, 1)
+    ours, theirs = _both("sampler2DArray", expr, sg.sampler2DArray(layers, NEAREST),
+                         (O.RawTexture(O.GL_TEXTURE_2D_ARRAY, levels), NEAREST), p)
+    assert (ours == theirs).all() and len(np.unique(ours[..., 0])) == 5
+    # GLSL's level is per invocation
+    p = _coordinates(2, 0.0, 0.99)
+    ours = _both("sampler2DArray", expr, sg.sampler2DArray(layers, NEAREST),
+                 (O.RawTexture(O.GL_TEXTURE_2D_ARRAY, levels), NEAREST), p)[0]
+    d = (p[..., 3] * np.float32(5)).astype(int)
+    assert (ours[..., 0] == 32 >> d).all() and (ours[..., 1] == np.maximum(16 >> d, 1)).all()
