@@ -7,6 +7,8 @@ transpose). All generic names of one line vary together. ``out`` marks an out pa
 """
 from __future__ import annotations
 
+import re
+
 from .types import GType, builtin_type, vec
 
 _TABLE = """
@@ -226,6 +228,123 @@ float texture(sampler1DShadow, vec3, float)
 vec4 ftransform()
 """
 
+#: the texture functions of the 3D and array targets, per target: $T its name, $P the
+#: coordinate, $dP a derivative, $O an offset (none on cube map arrays: their lines with
+#: $O and texelFetch are left out), $Q textureQueryLod's coordinate (GLSL 4.60 §8.9)
+_TARGET_TEMPLATE = """
+gvec4 texture(gsampler$T, $P)
+gvec4 texture(gsampler$T, $P, float)
+gvec4 textureLod(gsampler$T, $P, float)
+gvec4 textureGrad(gsampler$T, $P, $dP, $dP)
+gvec4 textureOffset(gsampler$T, $P, $O)
+gvec4 textureOffset(gsampler$T, $P, $O, float)
+gvec4 textureLodOffset(gsampler$T, $P, float, $O)
+gvec4 textureGradOffset(gsampler$T, $P, $dP, $dP, $O)
+gvec4 texelFetch(gsampler$T, ivec3, int)
+gvec4 texelFetchOffset(gsampler$T, ivec3, int, $O)
+ivec3 textureSize(gsampler$T, int)
+int textureQueryLevels(gsampler$T)
+vec2 textureQueryLod(gsampler$T, $Q)
+"""
+_TARGETS = (("3D", "vec3", "vec3", "ivec3", "vec3"), ("2DArray", "vec3", "vec2", "ivec2", "vec2"),
+            ("CubeArray", "vec4", "vec3", None, "vec3"))
+#: the functions the template does not cover: "g" expands to the float, int and uint
+#: samplers ("", "i", "u") with gvec4 their vec4, ivec4, uvec4 result
+_GTEXTURE = """
+gvec4 textureProj(gsampler3D, vec4)
+gvec4 textureProj(gsampler3D, vec4, float)
+gvec4 textureProjLod(gsampler3D, vec4, float)
+gvec4 textureProjGrad(gsampler3D, vec4, vec3, vec3)
+gvec4 textureGather(gsampler2DArray, vec3)
+gvec4 textureGather(gsampler2DArray, vec3, int)
+gvec4 textureGatherOffset(gsampler2DArray, vec3, ivec2)
+gvec4 textureGatherOffset(gsampler2DArray, vec3, ivec2, int)
+gvec4 textureGather(gsamplerCubeArray, vec4)
+gvec4 textureGather(gsamplerCubeArray, vec4, int)
+gvec4 textureGather(gsampler2D, vec2)
+gvec4 textureGather(gsampler2D, vec2, int)
+gvec4 textureGatherOffset(gsampler2D, vec2, ivec2)
+gvec4 textureGatherOffset(gsampler2D, vec2, ivec2, int)
+gvec4 textureGather(gsamplerCube, vec3)
+gvec4 textureGather(gsamplerCube, vec3, int)
+vec2 textureQueryLod(gsampler2D, vec2)
+vec2 textureQueryLod(gsamplerCube, vec3)
+"""
+
+
+def _target_lines() -> str:
+    """_TARGET_TEMPLATE for each of _TARGETS, as table lines."""
+    out = []
+    for target, P, dP, O, Q in _TARGETS:
+        for line in _TARGET_TEMPLATE.strip().splitlines():
+            if O is None and ("$O" in line or "texelFetch" in line):
+                continue
+            for key, value in (("$T", target), ("$dP", dP), ("$P", P), ("$O", O or ""), ("$Q", Q)):
+                line = line.replace(key, value)
+            out.append(line)
+    return "\n".join(out)
+
+
+#: depth-comparison lookups beyond sampler2DShadow's texture / textureLod / textureProj
+_SHADOW = """
+float texture(samplerCubeShadow, vec4)
+float texture(samplerCubeShadow, vec4, float)
+float texture(sampler2DArrayShadow, vec4)
+float textureOffset(sampler2DShadow, vec3, ivec2)
+float textureOffset(sampler2DShadow, vec3, ivec2, float)
+float textureLodOffset(sampler2DShadow, vec3, float, ivec2)
+float textureGrad(sampler2DShadow, vec3, vec2, vec2)
+float textureGradOffset(sampler2DShadow, vec3, vec2, vec2, ivec2)
+float textureProjLod(sampler2DShadow, vec4, float)
+float textureProjGrad(sampler2DShadow, vec4, vec2, vec2)
+float textureGrad(samplerCubeShadow, vec4, vec3, vec3)
+float textureGrad(sampler2DArrayShadow, vec4, vec2, vec2)
+float textureOffset(sampler2DArrayShadow, vec4, ivec2)
+float textureGradOffset(sampler2DArrayShadow, vec4, vec2, vec2, ivec2)
+vec4 textureGather(sampler2DShadow, vec2, float)
+vec4 texelFetch(sampler1D, int, int)
+int textureSize(sampler1D, int)
+int textureSize(sampler1DShadow, int)
+int textureQueryLevels(sampler1D)
+int textureQueryLevels(sampler1DShadow)
+vec4 textureGatherOffset(sampler2DShadow, vec2, float, ivec2)
+vec4 textureGatherOffset(sampler2DArrayShadow, vec3, float, ivec2)
+vec4 textureGather(samplerCubeShadow, vec3, float)
+vec4 textureGather(sampler2DArrayShadow, vec3, float)
+ivec2 textureSize(sampler2DShadow, int)
+ivec2 textureSize(samplerCubeShadow, int)
+ivec3 textureSize(sampler2DArrayShadow, int)
+int textureQueryLevels(sampler2DShadow)
+int textureQueryLevels(samplerCubeShadow)
+int textureQueryLevels(sampler2DArrayShadow)
+vec2 textureQueryLod(sampler2DShadow, vec2)
+vec2 textureQueryLod(samplerCubeShadow, vec3)
+vec4 texture3D(sampler3D, vec3)
+vec4 texture3D(sampler3D, vec3, float)
+vec4 texture3DLod(sampler3D, vec3, float)
+vec4 texture3DProj(sampler3D, vec4)
+vec4 texture3DProj(sampler3D, vec4, float)
+vec4 texture3DProjLod(sampler3D, vec4, float)
+"""
+
+
+def _sampler_lines(table: str, prefixes) -> list:
+    """The lines of ``table`` for each sampler prefix ("", "i", "u"): gsampler -> prefix +
+    sampler, gvec4 -> prefix + vec4."""
+    return [line.replace("gsampler", p + "sampler").replace("gvec4", p + "vec4")
+            for p in prefixes for line in table.strip().splitlines()]
+
+
+def _integer_lines(table: str) -> list:
+    """The isampler / usampler twins of the GLSL 1.30 sampler2D and samplerCube functions of
+    ``table`` (the 1.10 names texture2D* / textureCube* have none): an integer sampler
+    takes what its float twin takes and returns an ivec4 / uvec4."""
+    twins = [line for line in table.strip().splitlines()
+             if re.match(r"\w+ (texture(?!2D|Cube)\w*|texel\w+)\((sampler2D|samplerCube)[,)]", line)]
+    return [re.sub(r"^vec4 ", p + "vec4 ", line).replace("(sampler", f"({p}sampler")
+            for p in ("i", "u") for line in twins]
+
+
 _GENERIC = {"genType": "float", "genIType": "int", "genUType": "uint", "genBType": "bool",
             "vec": "float", "ivec": "int", "uvec": "uint", "bvec": "bool"}
 _MATRICES = [(c, r) for c in (2, 3, 4) for r in (2, 3, 4)]
@@ -288,7 +407,9 @@ def _expand(line: str):
 
 def _build() -> dict:
     table: dict[str, list] = {}
-    for line in _TABLE.strip().splitlines():
+    lines = (_TABLE.strip().splitlines() + _sampler_lines(_target_lines() + _GTEXTURE, ("", "i", "u"))
+             + _integer_lines(_TABLE) + _SHADOW.strip().splitlines())
+    for line in lines:
         for sig in _expand(line):
             table.setdefault(sig.name, []).append(sig)
     return table
