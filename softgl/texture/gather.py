@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..glsl._trace import traceable
+from ..glsl.trace import traceable
 from . import footprint
 from .binding import _BoundSampler, samplerCube
 from .filter_reference import face_and_st
