@@ -20,6 +20,7 @@ class Variable:
     const: object = None
     interpolation: str = "smooth"
     has_initializer: bool = False      # a uniform declared with an initial value
+    implicit_size: bool = False        # declared ``a[]``: a later declaration may size it
 
 
 @dataclass

@@ -98,6 +98,25 @@ def _effects(node) -> bool:
     return False
 
 
+def _implicit_size(roots, name: str) -> int | None:
+    """The size of an array declared without one (GLSL 1.20 §4.1.9): one more than the
+    largest integral constant index used on ``name`` in ``roots``; None if none is."""
+    largest = -1
+
+    def visit(n):
+        nonlocal largest
+        if (isinstance(n, A.Index) and isinstance(n.base, A.Ident) and n.base.name == name
+                and isinstance(n.index, A.Literal) and n.index.kind in ("int", "uint")):
+            largest = max(largest, int(n.index.value))
+        for v in vars(n).values():
+            for item in (v if isinstance(v, list) else [v]):
+                if isinstance(item, A.Node):
+                    visit(item)
+    for root in roots:
+        visit(root)
+    return largest + 1 if largest >= 0 else None
+
+
 class _Loop:
     def __init__(self, brk, cnt):
         self.brk, self.cnt = brk, cnt
@@ -314,6 +333,8 @@ class Translator:
         interpolation = next((q for q in ("flat", "noperspective", "smooth") if q in quals), "smooth")
         for dec in d.declarators:
             t = self.resolve(spec, dec.dims)
+            if t.dims and t.dims[0] is None and dec.init is None:
+                t = self.sized_by_uses(t, dec, self.decls)
             prior = self.globals.get(dec.name)
             if prior is not None and prior.type == t and prior.storage == storage:
                 continue                      # declared alike in another shader of the stage
@@ -333,8 +354,6 @@ class Translator:
             if storage == "const":
                 self.const_decl(dec, t, global_=True)
                 continue
-            if t.dims and t.dims[0] is None and dec.init is None:
-                self.unsupported(f"array '{dec.name}' sized by its later uses (declare its size)", dec)
             var = self.declare_global(dec.name, t, storage, interpolation=interpolation)
             if dec.init is not None and storage in ("uniform", "global"):
                 lines, self.lines = self.lines, []
@@ -354,6 +373,13 @@ class Translator:
                     var.has_initializer = True
             elif storage == "global":
                 self.init_lines.append(f"G.{dec.name} = {self.zero(t)}")
+
+    def sized_by_uses(self, t: GType, dec, roots) -> GType:
+        """``t`` with the size its constant indices give it (an array declared ``a[]``)."""
+        size = _implicit_size(roots, dec.name)
+        if size is None:
+            self.error(f"array '{dec.name}' has no size and no constant index gives it one", dec)
+        return t.element.array_of(size)
 
     def const_decl(self, dec, t, global_=False):
         if dec.init is None:
@@ -516,25 +542,29 @@ class Translator:
             self.error("storage qualifiers are not allowed on local variables", d)
         for dec in d.declarators:
             t = self.resolve(spec, dec.dims)
-            if self.scopes.declared_here(dec.name):
+            prior = self.scopes.stack[-1].names.get(dec.name)
+            if prior is not None and not (prior.implicit_size and t.element == prior.type.element):
                 self.error(f"'{dec.name}' is already declared in this scope", dec)
             if dec.name.startswith("gl_"):
                 self.error(f"identifier '{dec.name}' is reserved (names starting with 'gl_')", dec)
             if "const" in spec.qualifiers:
                 self.const_decl(dec, t)
                 continue
+            implicit = False
             if dec.init is not None:
                 code, it = self.expr(dec.init)
                 if t.dims and t.dims[0] is None:
                     t = it
                 code = self.coerce(code, it, t, dec.init, "initializer")
             else:
-                if t.dims and t.dims[0] is None:
-                    self.unsupported(f"array '{dec.name}' sized by its later uses (declare its size)", dec)
+                implicit = bool(t.dims) and t.dims[0] is None
+                if implicit:
+                    t = self.sized_by_uses(t, dec, [self.fn.node.body])
                 code = self.zero(t)
             py = self.local_name(dec.name)
             self.emit(f"{py} = {code}")
-            self.scopes.declare(Variable(dec.name, t, py, "local", self.mask_scope))
+            self.scopes.declare(Variable(dec.name, t, py, "local", self.mask_scope,
+                                         implicit_size=dec.init is None and implicit))
 
     def condition(self, node) -> str:
         code, t = self.expr(node)

@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+import softgl as sg
 from tests.frontend.frontend_helpers import fragment, shade
 
 U = (np.arange(4) + 0.5) / 4          # uv.x by column, uv.y by row
@@ -123,3 +124,19 @@ def test_1d_and_shadow_samplers_from_glsl():
                  "s": sg.sampler2DShadow(sg.Texture2D(np.tile(ramp.level(0), (4, 1, 1))), nearest, "less")})
     assert out[0, :, 0].tolist() == pytest.approx([0, 1 / 3, 2 / 3, 1])
     assert out[0, :, 1].tolist() == [0, 0, 1, 1] == out[0, :, 2].tolist()      # 0.5 < depth
+
+
+def test_arrays_sized_by_their_constant_indices():
+    # GLSL 1.20 §4.1.9: ``a[]`` takes one more than its largest constant index; a later
+    # declaration may size it; .length() sees the implicit size.
+    out = shade(fragment("  float a[];\n  a[4] = uv.x;\n  g[2] = 0.25;\n"
+                         "  float b[];\n  float b[] = float[](0.5, 0.75);\n"
+                         "  color = vec4(a[4], float(a.length()) + g[2], b[1], float(g.length()));",
+                         "float g[];"))
+    assert np.array_equal(out[0, :, 0], U.astype(np.float32))
+    assert (out[..., 1] == 5.25).all() and (out[..., 2] == 0.75).all() and (out[..., 3] == 3).all()
+
+
+def test_unsized_array_without_constant_index_is_an_error():
+    with pytest.raises(sg.GLSLError, match=r"array 'a' has no size and no constant index gives it one"):
+        shade(fragment("  float a[];\n  color = vec4(0.0);"))
