@@ -78,12 +78,12 @@ def compile_stage(source, kind: str) -> Stage:
     (GL 4.6 §7.3), where globals declared alike in several are one variable.
     """
     try:
-        decls, version = [], 110
+        units, version = [], 110
         for src in [source] if isinstance(source, str) else list(source):
             pre = preprocess(src)
-            decls.extend(parse(pre.tokens, pre.version))
+            units.append(parse(pre.tokens, pre.version))
             version = max(version, pre.version)
-        tr = Translator(decls, kind, version)
+        tr = Translator(units, kind, version)
         python = tr.translate()
         namespace = tr.namespace
         exec(compile(python, f"<glsl {kind} shader>", "exec"), namespace)

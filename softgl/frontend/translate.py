@@ -125,8 +125,13 @@ class _Loop:
 class Translator:
     """Translate the external declarations of one shader stage into Python source."""
 
-    def __init__(self, decls, stage: str, version: int):
-        self.decls, self.stage, self.version = decls, stage, version
+    def __init__(self, units, stage: str, version: int):
+        """``units``: the external declarations of each shader of the stage (GL 4.6 §7.3)."""
+        self.units, self.stage, self.version = units, stage, version
+        self.decls = [d for unit in units for d in unit]
+        # the functions each shader declares: they hide same-named built-ins there only
+        self.unit_functions = [{d.name for d in unit if isinstance(d, A.Function)} for unit in units]
+        self.unit = 0
         self.scopes = Scopes()
         self.lines: list[str] = []
         self.functions: dict[str, list[UserFunction]] = {}
@@ -279,8 +284,9 @@ class Translator:
         for name, value in BV.CONSTANTS.items():
             self.scopes.declare(Variable(name, INT, self.constant(np.array([[value]], np.int32)),
                                          "const", 0, value))
-        for d in self.decls:
-            self.external(d)
+        for self.unit, unit in enumerate(self.units):
+            for d in unit:
+                self.external(d)
         main = self.functions.get("main")
         if not main or main[0].node is None:
             raise GLSLError(f"{self.stage} shader has no main() function")
@@ -1054,10 +1060,10 @@ class Translator:
         if isinstance(e.callee, A.TypeSpec):
             return self.construct(e)
         args = [self.expr(a) for a in e.args]
+        if e.callee in BUILTINS and e.callee not in self.unit_functions[self.unit]:
+            return self.call_builtin(e, args)
         if e.callee in self.functions:
             return self.call_user(e, args)
-        if e.callee in BUILTINS:
-            return self.call_builtin(e, args)
         if re.match(r"(shadow[12]D|texture(1D|3D|2DRect|Shadow)|textureQuery|textureGather|"
                     r"texelFetchOffset|texture\w*Offset|textureProjGrad|textureProjLod|imageLoad)", e.callee):
             self.unsupported(f"built-in function {e.callee}()", e)

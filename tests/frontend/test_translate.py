@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import softgl as sg
-from tests.frontend.frontend_helpers import fragment, shade
+from tests.frontend.frontend_helpers import QUAD, VERTEX, fragment, shade
 
 U = (np.arange(4) + 0.5) / 4          # uv.x by column, uv.y by row
 
@@ -140,3 +140,15 @@ def test_arrays_sized_by_their_constant_indices():
 def test_unsized_array_without_constant_index_is_an_error():
     with pytest.raises(sg.GLSLError, match=r"array 'a' has no size and no constant index gives it one"):
         shade(fragment("  float a[];\n  color = vec4(0.0);"))
+
+
+def test_a_function_hides_a_builtin_only_in_its_own_shader():
+    # GL 4.6 §7.3: the shaders of a stage are compiled apart; shader 1's abs() is not
+    # what shader 2 calls.
+    first = fragment("  color = vec4(abs(-1.0), other(-1.0), 0.0, 1.0);",
+                     "float other(float);\nfloat abs(float f) { return f - 1.0; }")
+    second = "#version 130\nfloat other(float f) { return abs(f); }\n"
+    fb = sg.Framebuffer(4, 4)
+    sg.draw(fb, sg.Program.from_glsl(VERTEX, [first, second], compile=False),
+            attributes={"a_pos": QUAD}, depth_test=False)
+    assert (fb.color[..., :2] == [-2.0, 1.0]).all()
