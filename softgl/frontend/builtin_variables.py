@@ -57,6 +57,9 @@ FRAGMENT = {
 }
 
 #: fragment input -> the vertex output it reads (front-facing colours; GLSL 1.20 §7.6).
+#: the compatibility profile's colours the vertex stage clamps to [0, 1]
+#: (glClampColor's CLAMP_VERTEX_COLOR, TRUE by default)
+CLAMPED_COLORS = {"gl_FrontColor", "gl_BackColor", "gl_FrontSecondaryColor", "gl_BackSecondaryColor"}
 COMPAT_VARYINGS = {"gl_Color": "gl_FrontColor", "gl_SecondaryColor": "gl_FrontSecondaryColor",
                    "gl_TexCoord": "gl_TexCoord", "gl_FogFragCoord": "gl_FogFragCoord",
                    "gl_ClipDistance": "gl_ClipDistance"}

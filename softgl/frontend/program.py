@@ -15,12 +15,12 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from ..glsl.trace import Traced, Unsupported
 from ..raster.program import Program
 from . import builtin_variables as BV
 from .errors import GLSLError
 from .parser import parse
 from .preprocess import preprocess
-from ..glsl.trace import Traced, Unsupported
 from .runtime import convert, store, vector
 from .translate import Translator
 from .types import GType
@@ -130,7 +130,7 @@ def _value(t: GType, raw, name: str):
 def _check_target(name: str, glsl_type: str, raw) -> None:
     """A sampler uniform of one of the further targets (3D, arrays, cube shadow, integer)
     takes that softgl sampler, and such a sampler no uniform of another type: TypeError."""
-    samplers = importlib.import_module("softgl.texture")         # the package: sg.texture is the function
+    samplers = importlib.import_module("softgl.texture")   # the package, whatever softgl.texture is bound to now
     further = (samplers.targets.TargetSampler, samplers.samplerCubeShadow)
     expected = getattr(samplers, glsl_type, None)
     if raw is None or not isinstance(expected, type) or not (isinstance(raw, further)
@@ -337,7 +337,10 @@ class GLSLProgram:
                 out[name] = self._varying(getattr(G, name), n, var.type)
         for name in st.builtins_used:
             if _output_name(name) in wanted and BV.VERTEX.get(name, (None, ""))[1] == "out":
-                out[_output_name(name)] = self._varying(getattr(G, name), n, st.types[name])
+                value = self._varying(getattr(G, name), n, st.types[name])
+                if name in BV.CLAMPED_COLORS:       # GL_CLAMP_VERTEX_COLOR, TRUE by default
+                    value = np.clip(value, 0.0, 1.0)
+                out[_output_name(name)] = value
         for name in capture:
             t = st.outputs()[name].type if name in st.outputs() else st.types.get(name)
             if t is None or (name.startswith("gl_") and name not in st.builtins_used | {"gl_Position"}):

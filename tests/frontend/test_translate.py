@@ -152,3 +152,13 @@ def test_a_function_hides_a_builtin_only_in_its_own_shader():
     sg.draw(fb, sg.Program.from_glsl(VERTEX, [first, second], compile=False),
             attributes={"a_pos": QUAD}, depth_test=False)
     assert (fb.color[..., :2] == [-2.0, 1.0]).all()
+
+
+def test_compatibility_vertex_colours_are_clamped():
+    # CLAMP_VERTEX_COLOR is TRUE by default: gl_FrontColor reaches gl_Color in [0, 1].
+    vertex = ("attribute vec2 a_pos;\nvoid main() { gl_Position = vec4(a_pos, 0.0, 1.0);\n"
+              "  gl_FrontColor = vec4(-2.0, 0.5, 3.0, 1.0); }\n")
+    fb = sg.Framebuffer(4, 4)
+    sg.draw(fb, sg.Program.from_glsl(vertex, "void main() { gl_FragColor = gl_Color * 0.5; }\n"),
+            attributes={"a_pos": QUAD}, depth_test=False)
+    assert (fb.color == [0.0, 0.25, 0.5, 0.5]).all()
