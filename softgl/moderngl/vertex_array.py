@@ -3,9 +3,8 @@
 Vertex fetch follows GL 4.6 §10.3-§10.5: vertex ``k`` of instance ``j`` reads element
 ``k`` of per-vertex bindings and element ``j // divisor`` of per-instance ones ("/i";
 "/r" reads element 0 for the whole render); glDrawElements reads the ids from the index
-buffer (1, 2 or 4-byte elements), starting ``first`` elements in. Triangle strips and
-fans become triangle lists as §10.1.5-§10.1.6 define them, the provoking (last) vertex
-kept last. ``transform`` runs only the vertex stage and writes the ``varyings``
+buffer (1, 2 or 4-byte elements), starting ``first`` elements in; softgl.draw assembles
+the triangles, strips and fans (``mode``) and runs the instances. ``transform`` runs only the vertex stage and writes the ``varyings``
 interleaved into the buffer (transform feedback, §13.3).
 """
 from __future__ import annotations
@@ -28,18 +27,7 @@ _INDEX = {1: np.uint8, 2: np.uint16, 4: np.uint32}
 _CURRENT = {"float": np.float32, "double": np.float64, "int": np.int32, "uint": np.uint32, "bool": np.int32}
 
 
-def triangles(mode: int, count: int) -> np.ndarray:
-    """(m, 3) positions into a vertex sequence of ``count`` for a triangle ``mode``."""
-    if mode == TRIANGLES:
-        return np.arange(3 * (count // 3)).reshape(-1, 3)
-    i = np.arange(max(count - 2, 0))
-    if mode == TRIANGLE_STRIP:
-        odd = i % 2 == 1
-        return np.stack([np.where(odd, i + 1, i), np.where(odd, i, i + 1), i + 2], axis=1)
-    if mode == TRIANGLE_FAN:
-        return np.stack([np.zeros_like(i), i + 1, i + 2], axis=1)
-    raise NotImplementedError(f"softgl.moderngl: primitive mode {MODE_NAMES.get(mode, hex(mode))} "
-                              f"(softgl rasterizes TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN)")
+_TRIANGLE_MODES = (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN)
 
 
 class VertexArray:
@@ -73,28 +61,28 @@ class VertexArray:
         return min(counts) if counts else 0
 
     def _fetch(self, instances: int, vertex_count: int):
-        """Every vertex of every instance: attribute arrays (instances * nv, k) and nv."""
+        """The attribute arrays of one instance (nv, k), per-instance ones (instances, k)
+        with their divisors, and nv."""
         per_vertex = [buf.size // lay.stride for buf, lay, _ in self._bindings if lay.divisor == "v"]
         nv = min(per_vertex) if per_vertex else vertex_count
-        arrays = {}
+        arrays, divisors = {}, {}
         for buf, lay, names in self._bindings:
             data = buf.read()
             if lay.divisor == "v":
-                for name, a in zip(names, lay.read(data, nv)):
-                    arrays[name] = np.tile(a, (instances, 1))
-            else:
-                for name, a in zip(names, lay.read(data)):
-                    which = np.zeros(instances, int) if lay.divisor == "r" else np.arange(instances)
-                    if len(a) <= which.max(initial=0):
-                        raise Error(f"{name!r}: the per-instance buffer holds {len(a)} values "
-                                    f"for {instances} instances")
-                    arrays[name] = np.repeat(a[which], nv, axis=0)
+                arrays.update(zip(names, lay.read(data, nv)))
+                continue
+            for name, a in zip(names, lay.read(data)):
+                if lay.divisor == "r":                 # one value for the whole render
+                    a = np.repeat(a[:1], max(instances, 1), axis=0)
+                if len(a) < instances:
+                    raise Error(f"{name!r}: the per-instance buffer holds {len(a)} values "
+                                f"for {instances} instances")
+                arrays[name], divisors[name] = a, 1
         for name, attr in self.program.attributes().items():
             if name not in arrays:      # GL's current generic attribute, (0, 0, 0, 1) (§10.2)
                 width = 1 if attr.gtype.is_vector or attr.gtype.is_scalar else attr.dimension
-                arrays[name] = np.zeros((instances * nv, width), _CURRENT[attr.gtype.base])
-        arrays["gl_VertexID"] = np.tile(np.arange(nv, dtype=np.int32), instances)
-        arrays["gl_InstanceID"] = np.repeat(np.arange(instances, dtype=np.int32), nv)
+                arrays[name] = np.zeros((nv, width), _CURRENT[attr.gtype.base])
+        arrays["divisors"] = divisors
         return arrays, nv
 
     def _ids(self, vertices: int, first: int) -> np.ndarray:
@@ -109,19 +97,19 @@ class VertexArray:
     def render(self, mode=None, vertices=-1, first=0, instances=-1) -> None:
         """glDrawArraysInstanced / glDrawElementsInstanced into ctx.fbo."""
         mode = self.mode if mode is None else mode
+        if mode not in _TRIANGLE_MODES:
+            raise NotImplementedError(f"softgl.moderngl: primitive mode {MODE_NAMES.get(mode, hex(mode))} "
+                                      f"(softgl rasterizes TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN)")
         instances = self.instances if instances < 0 else instances
         ids = self._ids(vertices, first)
-        tris = triangles(mode, len(ids))
         if self.program.is_transform:
             raise Error("the program has no fragment shader: use transform()")
-        if not len(tris) or instances == 0:
+        if len(ids) < 3 or instances == 0:
             return
         arrays, nv = self._fetch(instances, int(ids.max()) + 1)
         if ids.max() >= nv:
             raise Error(f"vertex {int(ids.max())} is past the end of the vertex buffers ({nv} vertices)")
-        tri_ids = ids[tris]
-        all_tris = np.concatenate([tri_ids + j * nv for j in range(instances)])
-        draw(self.ctx, self.program, arrays, all_tris)
+        draw(self.ctx, self.program, arrays, ids, mode, instances, nv)
 
     def transform(self, buffer, mode=None, vertices=-1, first=0, instances=-1, buffer_offset=0) -> None:
         """The vertex shader's ``varyings`` of each vertex, interleaved, into ``buffer``."""
@@ -140,12 +128,15 @@ class VertexArray:
             ids = ids[:3 * (len(ids) // 3)]
         if not len(ids) or instances == 0:
             return
-        arrays, nv = self._fetch(instances, int(ids.max()) + 1)
-        order = np.concatenate([ids + j * nv for j in range(instances)])
-        v = SimpleNamespace(**{k: a[order] for k, a in arrays.items()})
+        arrays, _ = self._fetch(instances, int(ids.max()) + 1)
+        divisors = arrays.pop("divisors")
+        instance = np.repeat(np.arange(instances), len(ids))
+        vertex = np.tile(ids, instances)
+        v = SimpleNamespace(**{k: a[instance] if k in divisors else a[vertex] for k, a in arrays.items()},
+                            gl_VertexID=vertex.astype(np.int32), gl_InstanceID=instance.astype(np.int32))
         out = prog.glsl.run_vertex(v, SimpleNamespace(**uniform_values(self.ctx, prog)),
                                    capture=prog.varyings)
-        columns = [np.ascontiguousarray(out[name].reshape(len(order), -1)).view(np.uint8)
+        columns = [np.ascontiguousarray(out[name].reshape(len(vertex), -1)).view(np.uint8)
                    for name in prog.varyings]
         buffer.write(np.concatenate(columns, axis=1).tobytes(), buffer_offset)
 

@@ -1,12 +1,14 @@
 """draw(): the pipeline of one draw call, GL 4.6 §10-§17, stage by stage.
 
     vertex stage (vertex_stage.py, §11.1)   -> clip coordinates and varyings per vertex
-    primitive assembly (assembly.py, §10.1) -> triangles
+    primitive assembly (assembly.py, §10.1) -> triangles (lists, strips, fans; instances)
     clipping (clip.py, §13.7)               -> triangles inside the near/far planes and guard band
-    setup (setup.py, §13.8, §14.6.1)        -> window-space fixed-point edge functions, culling
+    setup (setup.py, §13.8, §14.6.1)        -> viewport, depth range, fixed-point edge functions,
+                                               front face, culling, scissor rectangle
     rasterization (rasterize_*.py, §14.6)   -> quad records (2x2 pixels, one triangle)
     fragment stage (fragments.py, §15)      -> ONE shader call over whole quads (chunked)
-    per-fragment operations (depth.py, blend.py, §17.3) in primitive order
+    per-fragment operations (depth.py, blend.py, §17.3) in primitive order: depth test,
+                                               blending, colour mask, the buffer's format
 
 Two fragment orders, both GL's observable semantics:
 
@@ -42,13 +44,17 @@ from ..glsl.derivatives import fragment_stage
 from ..numba_config import current_backend
 from . import rasterize_numba, rasterize_reference
 from .assembly import assemble, check_cull_face
-from .blend import blend_code
+from .blend import ColorWrite
 from .clip import clip_triangles
 from .depth import depth_func_code
 from .fragments import Quads, build_fragments, interpolate_numba, interpolate_reference
-from .framebuffer import Framebuffer
+from .framebuffer import MAX_SIZE, Framebuffer
 from .program import Program
-from .setup import setup_triangles
+from .setup import Window, setup_triangles
+from .state import (CCW, CW, FRONT_FACES, FUNC_ADD, LAST_VERTEX_CONVENTION, TRIANGLES,
+                    blend_state, gl_enum, rectangle)
+from .state import color_mask as color_mask_of
+from .state import depth_range as depth_range_of
 from .vertex_stage import run_vertex_stage
 
 #: Quads per fragment-shader call: bounds the shader's temporaries (4 fragments a quad).
@@ -105,25 +111,66 @@ def _enabled_distances(written: np.ndarray, enabled) -> np.ndarray:
     return written[:, [i for i in enabled if i < written.shape[1]]]
 
 
+def _window(fb: Framebuffer, viewport, depth_range, scissor, front_face) -> Window:
+    """The draw's viewport, depth range, pixel rectangle (viewport cut by the framebuffer
+    and the scissor box) and front face."""
+    vx, vy, vw, vh = (0, 0, fb.width, fb.height) if viewport is None else rectangle("viewport", viewport)
+    if max(abs(vx), abs(vy), vw, vh) > MAX_SIZE:
+        raise ValueError(f"viewport: expected |x|, |y|, width, height <= {MAX_SIZE}, got {viewport!r}")
+    x0, y0, x1, y1 = max(vx, 0), max(vy, 0), min(vx + vw, fb.width) - 1, min(vy + vh, fb.height) - 1
+    if scissor is not None:
+        sx, sy, sw, sh = rectangle("scissor", scissor)
+        x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw - 1), min(y1, sy + sh - 1)
+    clockwise = gl_enum("front_face", front_face, FRONT_FACES) == CW
+    return Window((vx, vy, vw, vh), depth_range_of(depth_range), (x0, y0, x1, y1), clockwise)
+
+
 def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, uniforms=None,
          depth_test: bool = True, cull_face=None, *, depth_func="less", depth_write: bool = True,
-         blend=None, clip_distances=()) -> None:
-    """Draw triangles into ``fb`` (see API.md).
+         blend=None, clip_distances=(), mode=TRIANGLES, instances: int = 1, divisors=None,
+         vertices=None, restart_index=None, provoking_vertex=LAST_VERTEX_CONVENTION,
+         front_face=CCW, viewport=None, depth_range=(0.0, 1.0), scissor=None,
+         color_mask=(True, True, True, True), blend_equation=FUNC_ADD,
+         blend_color=(0.0, 0.0, 0.0, 0.0)) -> None:
+    """Draw triangles into ``fb`` (see API.md; GL's names for every state).
 
     Args:
         fb: the Framebuffer drawn into (its colour and depth arrays are updated in place).
         program: Program(vertex=vs, fragment=fs).
-        attributes: name -> (n, ...) numeric array, all with the same n.
-        indices: (m, 3) integer triangles in [0, n), or None for consecutive triples.
+        attributes: name -> (n, ...) numeric array, all with the same n (per-instance
+            ones, named in ``divisors``, excepted).
+        indices: (m, 3) integer triangles in [0, n), a 1-D element array (any mode), or
+            None for the vertices in order.
         uniforms: name -> value, seen by both shaders as ``u.<name>``.
         depth_test: enable the depth test (§17.3.4); off, depth is neither tested nor written.
-        cull_face: None, "back" or "front" (front = counter-clockwise).
+        cull_face: None, "back" or "front" (the front face is set by ``front_face``).
         depth_func: "less" (default), "never", "equal", "lequal", "greater", "notequal",
             "gequal", "always", or the GL enum.
         depth_write: glDepthMask.
-        blend: None, "alpha" (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) or "additive" (ONE, ONE).
+        blend: None (off), "alpha" (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), "additive" (ONE, ONE),
+            or glBlendFunc's (src, dst) / glBlendFuncSeparate's (src_rgb, dst_rgb,
+            src_alpha, dst_alpha) factors (§17.3.6, Table 17.2).
         clip_distances: the enabled user clip planes i (GL_CLIP_DISTANCEi, §13.7.1): a point
             is drawn where every enabled ``gl_ClipDistance[i]`` the vertex shader writes is >= 0.
+        mode: TRIANGLES (default), TRIANGLE_STRIP or TRIANGLE_FAN (§10.1).
+        instances: glDrawArraysInstanced's instance count; the vertex shader sees
+            ``v.gl_InstanceID`` and ``v.gl_VertexID`` (n * instances,) int32.
+        divisors: attribute name -> glVertexAttribDivisor (>= 1): the attribute is per
+            instance, instance j reading element j // divisor.
+        vertices: the vertex count per instance, for a draw whose attributes are all
+            per instance (or absent); default: the per-vertex attributes' length.
+        restart_index: primitive restart (§10.3.6): this element of ``indices`` starts a new
+            strip, fan or run of triangles. None: off.
+        provoking_vertex: LAST_VERTEX_CONVENTION (default) or FIRST_VERTEX_CONVENTION:
+            whose values ``flat`` varyings take (§13.6).
+        front_face: CCW (default) or CW (glFrontFace, §14.6.1).
+        viewport: (x, y, width, height) (glViewport, §13.8.1); None: the whole framebuffer.
+        depth_range: (near, far) (glDepthRange), clamped to [0, 1].
+        scissor: (x, y, width, height) or None (the scissor test off, §14.9.2).
+        color_mask: glColorMask's 4 booleans (§17.4.2).
+        blend_equation: FUNC_ADD (default), FUNC_SUBTRACT, FUNC_REVERSE_SUBTRACT, MIN, MAX,
+            or an (rgb, alpha) pair (glBlendEquationSeparate).
+        blend_color: glBlendColor (the CONSTANT_* factors).
     """
     if not isinstance(fb, Framebuffer):
         raise TypeError(f"fb: expected a Framebuffer, got {type(fb).__name__}")
@@ -132,20 +179,26 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
     if uniforms is not None and not isinstance(uniforms, dict):
         raise TypeError(f"uniforms: expected a dict or None, got {type(uniforms).__name__}")
     check_cull_face(cull_face)
-    code, bcode = depth_func_code(depth_func), blend_code(blend)
+    code = depth_func_code(depth_func)
+    bstate, bcolor = blend_state(blend, blend_equation, blend_color)
+    out = ColorWrite(bstate, bcolor, color_mask_of(color_mask), fb.format_code)
+    window = _window(fb, viewport, depth_range, scissor, front_face)
     raster, interpolate = _BACKENDS[current_backend()]
     u = SimpleNamespace(**(uniforms or {}))
 
-    vout = run_vertex_stage(program, attributes, u)
-    orig_tris = assemble(indices, vout.n)
+    vout, n = run_vertex_stage(program, attributes, u, instances, divisors, vertices)
+    one = assemble(indices, n, mode, provoking_vertex, restart_index)
+    orig_tris = (one if vout.n == n else
+                 (one[None] + n * np.arange(vout.n // max(n, 1))[:, None, None]).reshape(-1, 3))
     clipped = clip_triangles(vout.position, vout.smooth, orig_tris,
                              _enabled_distances(vout.clip_distance, clip_distances))
-    tri = setup_triangles(clipped.position, clipped.tris, clipped.prim, fb.width, fb.height,
-                          cull_face)
+    if window.rect[0] > window.rect[2] or window.rect[1] > window.rect[3]:
+        return                             # nothing of the viewport (or scissor box) is on fb
+    tri = setup_triangles(clipped.position, clipped.tris, clipped.prim, window, cull_face)
     if len(tri) == 0:
         return
     test = bool(depth_test)
-    if test and bcode == 0 and not program.discard:
+    if test and out.bstate[0] == 0 and not program.discard:
         quads = raster.visible_quads(tri, fb.depth, code, bool(depth_write))
         test = False                       # already resolved: each record writes what it won
     else:
@@ -153,4 +206,4 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
     if len(quads) == 0:
         return
     color, z, keep = _shade(program, tri, quads, vout, clipped, orig_tris, u, interpolate)
-    raster.resolve(quads, z, color, keep, fb.color, fb.depth, test, code, bool(depth_write), bcode)
+    raster.resolve(quads, z, color, keep, fb.color, fb.depth, test, code, bool(depth_write), out)

@@ -1,12 +1,24 @@
-"""The framebuffer: an RGBA32F colour buffer and a float32 depth buffer (GL 4.6 §9, §17.4).
+"""The framebuffer: a colour buffer and a float32 depth buffer (GL 4.6 §9, §17.4).
 
 Both are stored as GL stores them: row 0 is window y = 0 (the bottom row), so
 ``fb.color[y, x]`` is the pixel whose centre is at window (x + 0.5, y + 0.5). The
-viewport is always the whole framebuffer (§13.8.1).
+viewport and scissor box are draw state (draw.py), the whole framebuffer by default.
+
+The colour buffer's internal format (GL 4.6 Table 8.12) decides what a written value
+becomes (blend.py): RGBA32F (default) keeps it, RGBA16F rounds it to float16, RGBA8
+clamps it to [0, 1] and rounds 255 c to the nearest integer. ``fb.color`` is float32 in
+every format, holding the stored values (k / 255 for RGBA8).
 """
 from __future__ import annotations
 
 import numpy as np
+
+from .blend import FORMAT_RGBA8, FORMAT_RGBA16F, FORMAT_RGBA32F, write_array
+from .state import gl_enum
+
+RGBA8, RGBA16F, RGBA32F = 0x8058, 0x881A, 0x8814
+COLOR_FORMATS = {RGBA32F: "rgba32f", RGBA16F: "rgba16f", RGBA8: "rgba8"}
+_FORMAT_CODES = {RGBA32F: FORMAT_RGBA32F, RGBA16F: FORMAT_RGBA16F, RGBA8: FORMAT_RGBA8}
 
 #: Largest width or height accepted (GL's usual MAX_VIEWPORT_DIMS); it bounds the
 #: fixed-point window coordinates of setup.py and the guard band of clip.py.
@@ -24,14 +36,19 @@ def _size(name: str, value) -> int:
 class Framebuffer:
     """A ``width`` x ``height`` render target.
 
+    ``color_format``: RGBA32F (default; not clamped, §17.3.6), RGBA16F or RGBA8 (GL enums
+    or "rgba32f", "rgba16f", "rgba8").
+
     Attributes:
-        color: (height, width, 4) float32, RGBA, not clamped (a floating-point buffer, §17.3.6).
+        color: (height, width, 4) float32, RGBA, the values the format stores.
         depth: (height, width) float32 window depth in [0, 1].
     """
 
-    def __init__(self, width: int, height: int):
+    def __init__(self, width: int, height: int, *, color_format=RGBA32F):
         self.width = _size("width", width)
         self.height = _size("height", height)
+        self.color_format = gl_enum("color_format", color_format, COLOR_FORMATS)
+        self.format_code = _FORMAT_CODES[self.color_format]
         self.color = np.zeros((self.height, self.width, 4), np.float32)
         self.depth = np.ones((self.height, self.width), np.float32)
 
@@ -42,6 +59,9 @@ class Framebuffer:
             raise ValueError(f"color: expected 4 floats (RGBA), got shape {c.shape}")
         if not 0.0 <= float(depth) <= 1.0:
             raise ValueError(f"depth: expected a value in [0, 1], got {depth}")
+        if self.format_code != FORMAT_RGBA32F:     # the cleared value as the format stores it
+            c = write_array(np.zeros(7, np.int64), np.zeros(4, np.float32), np.ones(4, bool),
+                            self.format_code, c[None], c[None])[0]
         self.color[0] = c                  # one row, then whole rows: fast wide copies
         self.color[1:] = self.color[0]
         self.depth.fill(depth)

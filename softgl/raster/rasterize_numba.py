@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..numba_config import njit, njit_parallel, prange
-from .blend import blend_pixel
+from .blend import ColorWrite, write_pixel
 from .depth import depth_pass
 from .fragments import Quads
 from .setup import Triangles
@@ -144,11 +144,12 @@ def _compact_records(rec_xy, rec_tri, tile_start, tile, ntx, qx, qy, qtri, qmask
 
 
 @njit
-def _quad_mask(edge, bias, t, qx, qy, width, height):
+def _quad_mask(edge, bias, bbox, t, qx, qy):
+    """The covered pixels of quad (qx, qy) of triangle t, inside its (clamped) bounding box."""
     mask = 0
     for j in range(4):
         x, y = qx + (j & 1), qy + (j >> 1)
-        if x < width and y < height:
+        if bbox[t, 0] <= x <= bbox[t, 2] and bbox[t, 1] <= y <= bbox[t, 3]:
             inside = True
             for i in range(3):
                 if edge[t, i, 0] + x * edge[t, i, 1] + y * edge[t, i, 2] + bias[t, i] <= 0:
@@ -170,7 +171,7 @@ def _covered_quads(start, items, edge, bias, bbox, width, height, tile, ntx,
             x0, y0, x1, y1 = _clip_box(bbox, t, k, tile, ntx, width, height)
             for y in range(y0 & ~1, y1 + 1, 2):
                 for x in range(x0 & ~1, x1 + 1, 2):
-                    m = _quad_mask(edge, bias, t, x, y, width, height)
+                    m = _quad_mask(edge, bias, bbox, t, x, y)
                     if m:
                         if emit:
                             qx[r], qy[r], qtri[r], qmask[r] = x, y, t, m
@@ -244,7 +245,8 @@ def _resolve_replace(tile_start, qx, qy, qmask, src, color):
 
 
 @njit_parallel
-def _resolve(tile_start, qx, qy, qmask, z, src, keep, color, depth, test, code, write, blend):
+def _resolve(tile_start, qx, qy, qmask, z, src, keep, color, depth, test, code, write,
+             bstate, bcolor, cmask, fmt):
     for k in prange(len(tile_start) - 1):
         for r in range(tile_start[k], tile_start[k + 1]):
             for j in range(4):
@@ -257,13 +259,13 @@ def _resolve(tile_start, qx, qy, qmask, z, src, keep, color, depth, test, code, 
                         continue
                     if write:
                         depth[y, x] = z[f]
-                blend_pixel(blend, color, y, x, src, f)
+                write_pixel(bstate, bcolor, cmask, fmt, color, y, x, src, f)
 
 
-def resolve(quads: Quads, z, src, keep, color, depth, test, code, write, blend) -> None:
+def resolve(quads: Quads, z, src, keep, color, depth, test, code, write, out: ColorWrite) -> None:
     """Per-fragment operations; see rasterize_reference.resolve (records must be tile-major)."""
-    if not test and blend == 0 and keep.all():
+    if not test and out.replaces and keep.all():
         _resolve_replace(quads.tile_start, quads.qx, quads.qy, quads.mask, src, color)
         return
     _resolve(quads.tile_start, quads.qx, quads.qy, quads.mask, z, src, keep, color, depth,
-             test, code, write, blend)
+             test, code, write, out.bstate, out.bcolor, out.cmask, out.fmt)

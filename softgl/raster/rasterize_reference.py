@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .blend import blend_array
+from .blend import ColorWrite, write_array
 from .depth import depth_pass_array
 from .fragments import Quads
 from .setup import Triangles, depth_from_edges, edge_values
@@ -33,7 +33,9 @@ def covered_quads(tri: Triangles, width: int, height: int) -> Quads:
     for j in range(4):
         x, y = qx + (j & 1), qy + (j >> 1)
         inside = (edge_values(tri, t, x, y) + tri.bias[t] > 0).all(axis=1)
-        mask |= (inside & (x < width) & (y < height)).astype(np.int64) << j
+        box = tri.bbox[t]
+        inside &= (box[:, 0] <= x) & (x <= box[:, 2]) & (box[:, 1] <= y) & (y <= box[:, 3])
+        mask |= inside.astype(np.int64) << j
     hit = mask != 0
     return Quads(qx[hit], qy[hit], t[hit], mask[hit])
 
@@ -92,7 +94,7 @@ def winner_quads(winner: np.ndarray) -> Quads:
 
 def resolve(quads: Quads, z: np.ndarray, src: np.ndarray, keep: np.ndarray,
             color: np.ndarray, depth: np.ndarray, test: bool, code: int, write: bool,
-            blend: int) -> None:
+            out: ColorWrite) -> None:
     """Per-fragment operations (§17.3) on the written, kept fragments, in primitive order.
 
     z (4r,) float32 window depth; src (4r, 4) float32 shader colours; keep (4r,) bool
@@ -108,4 +110,5 @@ def resolve(quads: Quads, z: np.ndarray, src: np.ndarray, keep: np.ndarray,
             f, k = f[passed], k[passed]
             if write:
                 depth[y[f], x[f]] = z[k]
-        color[y[f], x[f]] = blend_array(blend, src[k], color[y[f], x[f]])
+        color[y[f], x[f]] = write_array(out.bstate, out.bcolor, out.cmask, out.fmt, src[k],
+                                        color[y[f], x[f]])

@@ -1,16 +1,20 @@
 """Triangle setup: perspective divide, viewport transform, fixed point, edge functions.
 
 GL 4.6 §13.8 (coordinate transformations): normalized device coordinates are clip
-coordinates divided by w; the viewport (the whole framebuffer here) maps them to window
-coordinates x_w = (x_d + 1) W / 2, y_w = (y_d + 1) H / 2, and the depth range [0, 1]
-maps z_d to z_w = (z_d + 1) / 2 (§13.8.1).
+coordinates divided by w; the viewport (x, y, W, H) maps them to window coordinates
+x_w = (x_d + 1) W / 2 + x, y_w = (y_d + 1) H / 2 + y, and the depth range (n, f) maps
+z_d to z_w = z_d (f - n) / 2 + (n + f) / 2, clamped to [min(n, f), max(n, f)] (§13.8.1).
+Pixels are visited only inside ``rect``, the viewport cut by the framebuffer and the
+scissor box (§14.9.2): clipping against the view volume (clip.py uses a guard band
+instead) would keep every fragment inside the viewport, so clamping each triangle's
+pixel bounding box to the rectangle is the same thing, and is also the scissor test.
 
 §14.6.1 (basic polygon rasterization): window x, y are snapped to a fixed-point grid of
 SUBPIXEL_BITS = 8 sub-pixel bits (as llvmpipe does; GL requires at least 4,
 SUBPIXEL_BITS in Table 23.x). All coverage decisions are then exact int64 arithmetic,
 so two triangles sharing an edge decide every pixel centre the same way. The signed
-area of the snapped triangle (eq. 14.8) gives its facing; zero-area triangles are
-dropped. Each triangle is reordered counter-clockwise and gets three edge functions
+area of the snapped triangle (eq. 14.8) gives its facing (front = counter-clockwise
+unless glFrontFace(GL_CW)); zero-area triangles are dropped. Each triangle is reordered counter-clockwise and gets three edge functions
 
     E_i(P) = A_i P_x + B_i P_y + C_i,  i opposite vertex i,  E_0 + E_1 + E_2 = 2 area,
 
@@ -56,7 +60,7 @@ class Triangles:
     area2: (m,) int64 twice the snapped area, > 0.
     zs: (m, 3) float64 window depth per vertex / area2, so that z_w = sum_i E_i zs_i.
     inv_w: (m, 3) float64 1 / w_clip per vertex.
-    bbox: (m, 4) int64 pixel bounding box (x0, y0, x1, y1), inclusive, inside the viewport.
+    bbox: (m, 4) int64 pixel bounding box (x0, y0, x1, y1), inclusive, inside ``rect``.
     """
     vert: np.ndarray
     prim: np.ndarray
@@ -76,20 +80,22 @@ _CULL_CODES = {None: 0, "back": 1, "front": 2}
 
 
 @njit
-def _setup_numba(position, tris, prim, width, height, cull):
+def _setup_numba(position, tris, prim, vp, dr, rect, cull, cw):
     n, m = len(position), len(tris)
     fx = np.empty(n, np.int64)
     fy = np.empty(n, np.int64)
     zw = np.empty(n, np.float64)
     inv_w = np.empty(n, np.float64)
     ok = np.empty(n, np.bool_)
-    half_w, half_h = 0.5 * width, 0.5 * height
+    half_w, half_h = 0.5 * vp[2], 0.5 * vp[3]
+    half_d, mid_d = 0.5 * (dr[1] - dr[0]), 0.5 * (dr[0] + dr[1])
+    z_lo, z_hi = min(dr[0], dr[1]), max(dr[0], dr[1])
     for v in range(n):
         w = position[v, 3]
         iw = 1.0 / w if w != 0.0 else np.copysign(np.inf, w)   # numpy's 1 / +-0
-        x = np.rint((position[v, 0] * iw + 1.0) * half_w * _ONE)
-        y = np.rint((position[v, 1] * iw + 1.0) * half_h * _ONE)
-        z = min(max(position[v, 2] * iw * 0.5 + 0.5, 0.0), 1.0)
+        x = np.rint(((position[v, 0] * iw + 1.0) * half_w + vp[0]) * _ONE)
+        y = np.rint(((position[v, 1] * iw + 1.0) * half_h + vp[1]) * _ONE)
+        z = min(max(position[v, 2] * iw * half_d + mid_d, z_lo), z_hi)
         inv_w[v], zw[v] = iw, z
         ok[v] = np.isfinite(x) and np.isfinite(y) and np.isfinite(z)
         fx[v] = np.int64(x) if ok[v] else 0
@@ -115,17 +121,17 @@ def _setup_numba(position, tris, prim, width, height, cull):
               - (fx[V[2]] - fx[V[0]]) * (fy[V[1]] - fy[V[0]]))
         if a2 == 0:
             continue
-        is_front = a2 > 0
+        is_front = (a2 > 0) != cw
         if (cull == 1 and not is_front) or (cull == 2 and is_front):
             continue
-        if not is_front:                   # reorder counter-clockwise: swap vertices 1, 2
+        if a2 < 0:                         # reorder counter-clockwise: swap vertices 1, 2
             V[1], V[2] = V[2], V[1]
         for i in range(3):
             X[i], Y[i] = fx[V[i]], fy[V[i]]
-        x0 = max(-((_HALF - min(X[0], X[1], X[2])) // _ONE), 0)
-        y0 = max(-((_HALF - min(Y[0], Y[1], Y[2])) // _ONE), 0)
-        x1 = min((max(X[0], X[1], X[2]) - _HALF) // _ONE, width - 1)
-        y1 = min((max(Y[0], Y[1], Y[2]) - _HALF) // _ONE, height - 1)
+        x0 = max(-((_HALF - min(X[0], X[1], X[2])) // _ONE), rect[0])
+        y0 = max(-((_HALF - min(Y[0], Y[1], Y[2])) // _ONE), rect[1])
+        x1 = min((max(X[0], X[1], X[2]) - _HALF) // _ONE, rect[2])
+        y1 = min((max(Y[0], Y[1], Y[2]) - _HALF) // _ONE, rect[3])
         if x0 > x1 or y0 > y1:
             continue
         a2 = abs(a2)
@@ -148,38 +154,58 @@ def _setup_numba(position, tris, prim, width, height, cull):
             bbox[:r])
 
 
+@dataclass
+class Window:
+    """Where a draw lands: viewport (x, y, W, H), depth range (n, f), the pixel rectangle
+    (x0, y0, x1, y1) inclusive it may touch, and whether front faces are clockwise."""
+    viewport: tuple
+    depth_range: tuple
+    rect: tuple
+    clockwise: bool = False
+
+    @classmethod
+    def whole(cls, width: int, height: int) -> "Window":
+        """The defaults for a width x height framebuffer: GL's initial state."""
+        return cls((0, 0, width, height), (0.0, 1.0), (0, 0, width - 1, height - 1))
+
+
 def setup_triangles(position: np.ndarray, tris: np.ndarray, prim: np.ndarray,
-                    width: int, height: int, cull_face) -> Triangles:
-    """Set up ``tris`` (m, 3) over clip-space ``position`` (N, 4) float64 for a width x height viewport."""
+                    window: Window, cull_face) -> Triangles:
+    """Set up ``tris`` (m, 3) over clip-space ``position`` (N, 4) float64 for ``window``."""
     if current_backend() == "numba":
         return Triangles(*_setup_numba(np.ascontiguousarray(position, np.float64),
                                        np.ascontiguousarray(tris, np.int64),
                                        np.ascontiguousarray(prim, np.int64),
-                                       int(width), int(height), _CULL_CODES[cull_face]))
-    return setup_reference(position, tris, prim, width, height, cull_face)
+                                       np.array(window.viewport, np.float64),
+                                       np.array(window.depth_range, np.float64),
+                                       np.array(window.rect, np.int64),
+                                       _CULL_CODES[cull_face], bool(window.clockwise)))
+    return setup_reference(position, tris, prim, window, cull_face)
 
 
 def setup_reference(position: np.ndarray, tris: np.ndarray, prim: np.ndarray,
-                    width: int, height: int, cull_face) -> Triangles:
+                    window: Window, cull_face) -> Triangles:
     """numpy reference path of setup_triangles."""
+    vx, vy, vw, vh = (float(v) for v in window.viewport)
+    n, f = window.depth_range
     with np.errstate(divide="ignore", invalid="ignore"):
         inv_w = 1.0 / position[:, 3]
-        xw = (position[:, 0] * inv_w + 1.0) * (0.5 * width)
-        yw = (position[:, 1] * inv_w + 1.0) * (0.5 * height)
-        zw = np.clip(position[:, 2] * inv_w * 0.5 + 0.5, 0.0, 1.0)
+        xw = (position[:, 0] * inv_w + 1.0) * (0.5 * vw) + vx
+        yw = (position[:, 1] * inv_w + 1.0) * (0.5 * vh) + vy
+        zw = np.clip(position[:, 2] * inv_w * (0.5 * (f - n)) + 0.5 * (n + f), min(n, f), max(n, f))
         fx, fy = np.rint(xw * _ONE), np.rint(yw * _ONE)
     ok_vertex = np.isfinite(fx) & np.isfinite(fy) & np.isfinite(zw)
     fxi = np.where(ok_vertex, fx, 0).astype(np.int64)
     fyi = np.where(ok_vertex, fy, 0).astype(np.int64)
     X, Y = fxi[tris], fyi[tris]
     area2 = (X[:, 1] - X[:, 0]) * (Y[:, 2] - Y[:, 0]) - (X[:, 2] - X[:, 0]) * (Y[:, 1] - Y[:, 0])
-    front = area2 > 0
+    front = (area2 > 0) != bool(window.clockwise)
     keep = np.flatnonzero(ok_vertex[tris].all(axis=1) & (area2 != 0)
                           & survives_culling(front, cull_face))
 
     # Reorder clockwise triangles counter-clockwise by swapping vertices 1 and 2.
     vert = tris[keep]
-    back = ~front[keep]
+    back = area2[keep] < 0
     vert[back, 1:] = vert[back, :0:-1]
     X, Y = fxi[vert], fyi[vert]
 
@@ -195,9 +221,9 @@ def setup_reference(position: np.ndarray, tris: np.ndarray, prim: np.ndarray,
     hi = np.stack([np.maximum(np.maximum(X[:, 0], X[:, 1]), X[:, 2]),
                    np.maximum(np.maximum(Y[:, 0], Y[:, 1]), Y[:, 2])], axis=1)
     # Pixel p's centre p * ONE + HALF lies in [lo, hi] iff ceil((lo - HALF)/ONE) <= p <= floor((hi - HALF)/ONE).
-    size = np.array([width - 1, height - 1])
-    bbox = np.concatenate([np.maximum(-((_HALF - lo) // _ONE), 0),
-                           np.minimum((hi - _HALF) // _ONE, size)], axis=1)
+    rect = np.asarray(window.rect, np.int64)
+    bbox = np.concatenate([np.maximum(-((_HALF - lo) // _ONE), rect[:2]),
+                           np.minimum((hi - _HALF) // _ONE, rect[2:])], axis=1)
     visible = (bbox[:, 0] <= bbox[:, 2]) & (bbox[:, 1] <= bbox[:, 3])
     vert_v = vert[visible]
     kept = keep[visible]

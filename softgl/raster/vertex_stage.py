@@ -38,19 +38,49 @@ class VertexOutput:
     clip_distance: np.ndarray
 
 
-def _attributes(attributes) -> tuple[SimpleNamespace, int]:
-    if not isinstance(attributes, dict) or not attributes:
-        raise ValueError("attributes: expected a non-empty dict of name -> (n, ...) array")
-    arrays, n = {}, None
+def _count(name: str, value, low: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+        raise ValueError(f"{name}: expected an int >= {low}, got {value!r}")
+    return int(value)
+
+
+def _attributes(attributes, instances: int, divisors, vertices) -> tuple[SimpleNamespace, int, int]:
+    """The vertex shader's ``v`` for every vertex of every instance (§10.3.5, §11.1.3.9):
+    vertex k of instance j reads element k of a per-vertex attribute and element
+    j // divisor of a per-instance one. Returns (v, vertices per instance, all vertices)."""
+    if not isinstance(attributes, dict) or not (attributes or vertices is not None):
+        raise ValueError("attributes: expected a non-empty dict of name -> (n, ...) array "
+                         "(or give vertices= for a draw without attributes)")
+    divisors = dict(divisors or {})
+    unknown = [k for k in divisors if k not in attributes]
+    if unknown:
+        raise ValueError(f"divisors: {unknown} are not attributes")
+    arrays, n = {}, None if vertices is None else _count("vertices", vertices, 0)
+    per_instance = {}
     for name, value in attributes.items():
         a = np.asarray(value)
         if a.dtype.kind not in "fiub" or a.ndim == 0:
             raise TypeError(f"attributes[{name!r}]: expected a numeric (n, ...) array, "
                             f"got dtype {a.dtype} shape {a.shape}")
+        if name in divisors:
+            d = _count(f"divisors[{name!r}]", divisors[name], 1)
+            if len(a) < -(-instances // d):
+                raise ValueError(f"attributes[{name!r}]: {len(a)} values for {instances} "
+                                 f"instances with divisor {d}")
+            per_instance[name] = a[np.arange(instances) // d]
+            continue
         if n is not None and len(a) != n:
-            raise ValueError(f"attributes[{name!r}]: has {len(a)} vertices, other attributes {n}")
+            raise ValueError(f"attributes[{name!r}]: has {len(a)} vertices, other attributes "
+                             f"(or vertices=) {n}")
         arrays[name], n = a, len(a)
-    return SimpleNamespace(**arrays), n
+    if n is None:
+        raise ValueError("attributes: every attribute is per instance; give vertices= (the count per instance)")
+    if instances != 1:
+        arrays = {k: np.tile(a, (instances,) + (1,) * (a.ndim - 1)) for k, a in arrays.items()}
+    arrays.update({k: np.repeat(a, n, axis=0) for k, a in per_instance.items()})
+    arrays["gl_VertexID"] = np.tile(np.arange(n, dtype=np.int32), instances)
+    arrays["gl_InstanceID"] = np.repeat(np.arange(instances, dtype=np.int32), n)
+    return SimpleNamespace(**arrays), n, n * instances
 
 
 def _pack(outputs: dict, names, n: int) -> tuple[np.ndarray, list]:
@@ -68,9 +98,14 @@ def _pack(outputs: dict, names, n: int) -> tuple[np.ndarray, list]:
     return np.ascontiguousarray(matrix), layout
 
 
-def run_vertex_stage(program, attributes, uniforms) -> VertexOutput:
-    """Call ``program.vertex(v, u)`` once and check and pack what it returns."""
-    v, n = _attributes(attributes)
+def run_vertex_stage(program, attributes, uniforms, instances: int = 1, divisors=None,
+                     vertices=None) -> tuple[VertexOutput, int]:
+    """Call ``program.vertex(v, u)`` once over every vertex of every instance and check
+    and pack what it returns; also return the vertex count per instance.
+
+    ``v`` holds the attributes and ``gl_VertexID``, ``gl_InstanceID`` (n,) int32
+    (§11.1.3.9: the vertex's element index and its instance)."""
+    v, per_instance, n = _attributes(attributes, _count("instances", instances, 0), divisors, vertices)
     outputs = program.vertex(v, uniforms)
     if not isinstance(outputs, dict) or "gl_Position" not in outputs:
         raise ValueError("vertex shader: must return a dict with 'gl_Position' (n, 4)")
@@ -90,4 +125,5 @@ def run_vertex_stage(program, attributes, uniforms) -> VertexOutput:
         raise ValueError(f"Program flat: varyings {missing} are not vertex shader outputs")
     smooth, smooth_layout = _pack(outputs, [k for k in varyings if k not in program.flat], n)
     flat, flat_layout = _pack(outputs, list(program.flat), n)
-    return VertexOutput(n, position.astype(np.float64), smooth, smooth_layout, flat, flat_layout, clip)
+    return (VertexOutput(n, position.astype(np.float64), smooth, smooth_layout, flat, flat_layout, clip),
+            per_instance)

@@ -60,8 +60,6 @@ def test_points_and_lines_are_not_implemented(ctx, mode, name):
 
 
 @pytest.mark.parametrize("setup, feature", [
-    (lambda ctx: setattr(ctx, "blend_func", (mgl.ONE, mgl.ZERO)), "blend_func"),
-    (lambda ctx: setattr(ctx, "blend_equation", mgl.MAX), "blend_equation"),
     (lambda ctx: setattr(ctx, "wireframe", True), "wireframe"),
     (lambda ctx: setattr(ctx, "polygon_offset", (1.0, 1.0)), "polygon_offset"),
 ])

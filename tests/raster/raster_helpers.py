@@ -10,7 +10,7 @@ def passthrough(flat=(), discard=False, fs=None, compile="auto"):
     arrays it is given (a compiled shader is traced once, with symbolic arrays)."""
     def vs(v, u):
         out = {"gl_Position": v.a_pos}
-        out.update({"v_" + k[2:]: a for k, a in vars(v).items() if k != "a_pos"})
+        out.update({"v_" + k[2:]: a for k, a in vars(v).items() if k.startswith("a_") and k != "a_pos"})
         return out
     return sg.Program(vertex=vs, fragment=fs or (lambda f, u: f.v_color), flat=flat,
                       discard=discard, compile=compile)

@@ -30,7 +30,7 @@ def test_attributes_of_different_lengths():
 
 @pytest.mark.parametrize("indices, exc", [([[0, 1, 3]], ValueError), ([[0, -1, 2]], ValueError),
                                           (np.array([[0.0, 1, 2]]), TypeError),
-                                          ([0, 1, 2], ValueError)])
+                                          ([[0, 1]], ValueError), ([[[0, 1, 2]]], ValueError)])
 def test_bad_indices(indices, exc):
     with pytest.raises(exc, match="indices"):
         _draw(indices=indices)

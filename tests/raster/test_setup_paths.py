@@ -16,6 +16,17 @@ def _random_clip(rng, n):
     return pos
 
 
+def _random_window(rng, width, height):
+    """A viewport that may overhang the framebuffer, a depth range (possibly reversed),
+    a pixel rectangle inside both and a front face."""
+    vx, vy = (int(v) for v in rng.integers(-10, 10, 2))
+    vw, vh = (int(v) for v in rng.integers(1, 60, 2))
+    x0, y0 = max(vx, 0) + int(rng.integers(0, 4)), max(vy, 0) + int(rng.integers(0, 4))
+    rect = (x0, y0, min(vx + vw, width) - 1 - int(rng.integers(0, 4)),
+            min(vy + vh, height) - 1 - int(rng.integers(0, 4)))
+    return setup.Window((vx, vy, vw, vh), tuple(rng.uniform(0, 1, 2)), rect, bool(rng.random() < 0.5))
+
+
 @pytest.mark.parametrize("seed", range(8))
 @pytest.mark.parametrize("cull", [None, "back", "front"])
 def test_setup_numba_equals_reference(seed, cull):
@@ -23,9 +34,10 @@ def test_setup_numba_equals_reference(seed, cull):
     pos = _random_clip(rng, 300)
     tris = rng.integers(0, 300, (500, 3)).astype(np.int64)
     prim = np.arange(500, dtype=np.int64)
+    window = setup.Window.whole(37, 29) if seed < 2 else _random_window(rng, 37, 29)
     with use_backend("numba"):
-        fast = setup.setup_triangles(pos, tris, prim, 37, 29, cull)
-    ref = setup.setup_reference(pos, tris, prim, 37, 29, cull)
+        fast = setup.setup_triangles(pos, tris, prim, window, cull)
+    ref = setup.setup_reference(pos, tris, prim, window, cull)
     for name in ("vert", "prim", "front", "edge", "bias", "area2", "zs", "inv_w", "bbox"):
         a, b = getattr(fast, name), getattr(ref, name)
         assert a.dtype == b.dtype and a.shape == b.shape, name
@@ -63,7 +75,7 @@ def test_fused_visible_quads_equal_the_reference(seed, func):
     tris = np.arange(n).reshape(-1, 3)
     W, H = 150, 131
     with use_backend("numba"):
-        tri = setup.setup_triangles(pos, tris, np.arange(len(tris)), W, H, None)
+        tri = setup.setup_triangles(pos, tris, np.arange(len(tris)), setup.Window.whole(W, H), None)
     d0 = np.full((H, W), 0.7, np.float32)
     d1 = d0.copy()
     fast = rn.visible_quads(tri, d0, func, True)
