@@ -67,7 +67,14 @@ _ENUMS = {
     "GL_CCW": 0x0901,
     "GL_NEVER": 0x0200, "GL_LESS": 0x0201, "GL_EQUAL": 0x0202, "GL_LEQUAL": 0x0203,
     "GL_GREATER": 0x0204, "GL_NOTEQUAL": 0x0205, "GL_GEQUAL": 0x0206, "GL_ALWAYS": 0x0207,
-    "GL_ZERO": 0, "GL_ONE": 1, "GL_SRC_ALPHA": 0x0302, "GL_ONE_MINUS_SRC_ALPHA": 0x0303,
+    "GL_ZERO": 0, "GL_ONE": 1, "GL_SRC_COLOR": 0x0300, "GL_ONE_MINUS_SRC_COLOR": 0x0301,
+    "GL_SRC_ALPHA": 0x0302, "GL_ONE_MINUS_SRC_ALPHA": 0x0303, "GL_DST_ALPHA": 0x0304,
+    "GL_ONE_MINUS_DST_ALPHA": 0x0305, "GL_DST_COLOR": 0x0306, "GL_ONE_MINUS_DST_COLOR": 0x0307,
+    "GL_SRC_ALPHA_SATURATE": 0x0308, "GL_CONSTANT_COLOR": 0x8001,
+    "GL_ONE_MINUS_CONSTANT_COLOR": 0x8002, "GL_CONSTANT_ALPHA": 0x8003,
+    "GL_ONE_MINUS_CONSTANT_ALPHA": 0x8004,
+    "GL_PRIMITIVE_RESTART": 0x8F9D, "GL_PRIMITIVE_RESTART_FIXED_INDEX": 0x8D69,
+    "GL_FIRST_VERTEX_CONVENTION": 0x8E4D, "GL_LAST_VERTEX_CONVENTION": 0x8E4E,
     "GL_FUNC_ADD": 0x8006, "GL_FUNC_SUBTRACT": 0x800A, "GL_FUNC_REVERSE_SUBTRACT": 0x800B,
     "GL_MIN": 0x8007, "GL_MAX": 0x8008,
     "GL_VENDOR": 0x1F00, "GL_RENDERER": 0x1F01, "GL_VERSION": 0x1F02,
@@ -149,6 +156,8 @@ class _Context:
         self.clear_color, self.clear_depth = (0.0, 0.0, 0.0, 0.0), 1.0
         self.unpack_alignment = self.pack_alignment = 4
         self.scissor_test, self.scissor_box = False, (0, 0, width, height)
+        self.restart, self.restart_index = set(), 0         # GL_PRIMITIVE_RESTART(_FIXED_INDEX) on
+        self.mgl.primitive_restart = None                   # off, as GL starts (§10.3.6)
 
     def name(self) -> int:
         self.names += 1
@@ -231,6 +240,9 @@ def _set_capability(ctx, cap, on: bool) -> None:
     elif cap == 0x0C11:
         ctx.scissor_test = on
         ctx.screen.scissor = ctx.scissor_box if on else None
+    elif cap in (0x8F9D, 0x8D69):
+        (ctx.restart.add if on else ctx.restart.discard)(cap)
+        _restart_state(ctx)
     elif cap in (0x0BD0, 0x809D, 0x8642):
         return                                  # dithering and multisampling change nothing in softgl
     elif cap in (0x0B90, 0x8037):
@@ -304,15 +316,56 @@ def glBlendFunc(ctx, sfactor, dfactor) -> None:
 
 
 @_gl
+def glBlendFuncSeparate(ctx, srcRGB, dstRGB, srcAlpha, dstAlpha) -> None:
+    ctx.mgl.blend_func = (int(srcRGB), int(dstRGB), int(srcAlpha), int(dstAlpha))
+
+
+_EQUATIONS = (0x8006, 0x800A, 0x800B, 0x8007, 0x8008)
+
+
+@_gl
 def glBlendEquation(ctx, mode) -> None:
-    ctx.mgl.blend_equation = _enum(mode, (0x8006, 0x800A, 0x800B, 0x8007, 0x8008), "mode")
+    ctx.mgl.blend_equation = _enum(mode, _EQUATIONS, "mode")
+
+
+@_gl
+def glBlendEquationSeparate(ctx, modeRGB, modeAlpha) -> None:
+    ctx.mgl.blend_equation = (_enum(modeRGB, _EQUATIONS, "modeRGB"), _enum(modeAlpha, _EQUATIONS, "modeAlpha"))
+
+
+@_gl
+def glBlendColor(ctx, red, green, blue, alpha) -> None:
+    ctx.mgl.blend_color = tuple(float(c) for c in (red, green, blue, alpha))
+
+
+@_gl
+def glDepthRange(ctx, near, far) -> None:
+    ctx.mgl.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+
+
+@_gl
+def glProvokingVertex(ctx, mode) -> None:
+    ctx.mgl.provoking_vertex = _enum(mode, (0x8E4D, 0x8E4E), "mode")
+
+
+@_gl
+def glPrimitiveRestartIndex(ctx, index) -> None:
+    ctx.restart_index = int(index)
+    _restart_state(ctx)
+
+
+def _restart_state(ctx) -> None:
+    """§10.3.6: the fixed index (the type's largest value) wins when both are enabled."""
+    ctx.mgl.primitive_restart = ("fixed" if 0x8D69 in ctx.restart else
+                                 ctx.restart_index if 0x8F9D in ctx.restart else None)
 
 
 @_gl
 def glIsEnabled(ctx, cap) -> int:
     if cap in _FLAGS:
         return int(bool(ctx.mgl.flags & _FLAGS[cap]))
-    states = {0x884F: ctx.mgl.seamless, 0x0C11: ctx.scissor_test}
+    states = {0x884F: ctx.mgl.seamless, 0x0C11: ctx.scissor_test,
+              0x8F9D: 0x8F9D in ctx.restart, 0x8D69: 0x8D69 in ctx.restart}
     return int(bool(states[_enum(cap, states, "cap")]))
 
 

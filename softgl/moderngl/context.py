@@ -37,6 +37,11 @@ class Context:
         self.front_face, self.cull_face = "ccw", "back"
         self.wireframe, self.polygon_offset = False, (0.0, 0.0)
         self.provoking_vertex = C.LAST_VERTEX_CONVENTION
+        # GL state moderngl does not wrap, for softgl.gl: glBlendColor, glDepthRange, and
+        # primitive restart ("fixed": GL_PRIMITIVE_RESTART_FIXED_INDEX, which moderngl
+        # enables; None: off; an int: glPrimitiveRestartIndex)
+        self.blend_color, self.depth_range = (0.0, 0.0, 0.0, 0.0), (0.0, 1.0)
+        self.primitive_restart = "fixed"
         self.point_size, self.line_width = 1.0, 1.0
         self.texture_units, self.sampler_units = {}, {}
         self.max_texture_units, self.max_anisotropy, self.max_samples = 32, 16.0, 0

@@ -66,10 +66,12 @@ def _cull(ctx):
 _FORMATS = {"f1": RGBA8, "f2": RGBA16F, "f4": RGBA32F}
 
 
-def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertices: int) -> None:
+def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertices: int,
+         restart_index=None) -> None:
     """One glDraw* of ``prog`` into the bound framebuffer: ``attributes`` of the
     ``vertices`` vertices of one instance, and per-instance ones (instances, k) named in
-    ``attributes["divisors"]``; ``indices`` the element array."""
+    ``attributes["divisors"]``; ``indices`` the element array, ``restart_index`` the
+    element that restarts a primitive (None: off)."""
     fbo = ctx.fbo
     if fbo is None:
         raise Error("no framebuffer is bound: call fbo.use() first")
@@ -101,6 +103,7 @@ def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertic
             depth_test=test, cull_face=cull, depth_func=DEPTH_FUNCS[ctx.depth_func],
             depth_write=bool(fbo.depth_mask), blend=blend, blend_equation=equation,
             mode=mode, instances=instances, divisors=divisors, vertices=vertices,
+            restart_index=restart_index,
             provoking_vertex=ctx.provoking_vertex, front_face=ctx.front_face,
             viewport=fbo.viewport, scissor=fbo.scissor, color_mask=mask)
     if colour is not None and any(mask):

@@ -3,7 +3,9 @@
 Vertex fetch follows GL 4.6 §10.3-§10.5: vertex ``k`` of instance ``j`` reads element
 ``k`` of per-vertex bindings and element ``j // divisor`` of per-instance ones ("/i";
 "/r" reads element 0 for the whole render); glDrawElements reads the ids from the index
-buffer (1, 2 or 4-byte elements), starting ``first`` elements in; softgl.draw assembles
+buffer (1, 2 or 4-byte elements), starting ``first`` elements in, the largest value of
+the element type restarting the primitive as moderngl sets it up (ctx.primitive_restart
+says otherwise for softgl.gl); softgl.draw assembles
 the triangles, strips and fans (``mode``) and runs the instances. ``transform`` runs only the vertex stage and writes the ``varyings``
 interleaved into the buffer (transform feedback, §13.3).
 """
@@ -104,12 +106,18 @@ class VertexArray:
         ids = self._ids(vertices, first)
         if self.program.is_transform:
             raise Error("the program has no fragment shader: use transform()")
-        if len(ids) < 3 or instances == 0:
+        restart = self.ctx.primitive_restart
+        if restart == "fixed":           # the largest value of the index type (§10.3.6)
+            restart = (1 << 8 * self.index_element_size) - 1
+        if self.index_buffer is None:
+            restart = None
+        used = ids if restart is None else ids[ids != restart]
+        if len(used) < 3 or instances == 0:
             return
-        arrays, nv = self._fetch(instances, int(ids.max()) + 1)
-        if ids.max() >= nv:
-            raise Error(f"vertex {int(ids.max())} is past the end of the vertex buffers ({nv} vertices)")
-        draw(self.ctx, self.program, arrays, ids, mode, instances, nv)
+        arrays, nv = self._fetch(instances, int(used.max()) + 1)
+        if used.max() >= nv:
+            raise Error(f"vertex {int(used.max())} is past the end of the vertex buffers ({nv} vertices)")
+        draw(self.ctx, self.program, arrays, ids, mode, instances, nv, restart)
 
     def transform(self, buffer, mode=None, vertices=-1, first=0, instances=-1, buffer_offset=0) -> None:
         """The vertex shader's ``varyings`` of each vertex, interleaved, into ``buffer``."""
