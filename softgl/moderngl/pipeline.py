@@ -102,6 +102,7 @@ def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertic
     sg_draw(target, prog.program, attributes, indices=indices, uniforms=uniform_values(ctx, prog),
             depth_test=test, cull_face=cull, depth_func=DEPTH_FUNCS[ctx.depth_func],
             depth_write=bool(fbo.depth_mask), blend=blend, blend_equation=equation,
+            blend_color=ctx.blend_color, depth_range=ctx.depth_range,
             mode=mode, instances=instances, divisors=divisors, vertices=vertices,
             restart_index=restart_index,
             provoking_vertex=ctx.provoking_vertex, front_face=ctx.front_face,

@@ -1,0 +1,157 @@
+"""moderngl scripts of random pipeline state, run on llvmpipe and on softgl.moderngl.
+
+Each builds its scene and state from a seed, so both runs see the same inputs; colours
+are multiples of 1/255 and ``flat``, so what reaches the colour buffer is exact on both
+(no interpolation error), and any difference is coverage, ordering or state.
+"""
+import ctypes
+import ctypes.util
+import functools
+
+import numpy as np
+
+FLAT_VS = """#version 330
+in vec4 in_pos;
+in vec4 in_color;
+flat out vec4 v_color;
+void main() { v_color = in_color; gl_Position = in_pos; }
+"""
+FLAT_FS = """#version 330
+flat in vec4 v_color;
+out vec4 color;
+void main() { color = gl_FrontFacing ? v_color : v_color.bgra; }
+"""
+INSTANCED_VS = """#version 330
+in vec2 in_pos;
+in vec2 in_offset;
+flat out vec4 v_color;
+void main() {
+    v_color = vec4(float(gl_VertexID) / 16.0, float(gl_InstanceID) / 8.0, 0.25, 1.0);
+    gl_Position = vec4(in_pos * 0.3 + in_offset, 0.0, 1.0);
+}
+"""
+BLEND_FACTORS = ("ZERO", "ONE", "SRC_COLOR", "ONE_MINUS_SRC_COLOR", "DST_COLOR", "ONE_MINUS_DST_COLOR",
+                 "SRC_ALPHA", "ONE_MINUS_SRC_ALPHA", "DST_ALPHA", "ONE_MINUS_DST_ALPHA")
+#: GL factors moderngl has no names for
+EXTRA_FACTORS = {"SRC_ALPHA_SATURATE": 0x0308, "CONSTANT_COLOR": 0x8001,
+                 "ONE_MINUS_CONSTANT_COLOR": 0x8002, "CONSTANT_ALPHA": 0x8003,
+                 "ONE_MINUS_CONSTANT_ALPHA": 0x8004}
+EQUATIONS = ("FUNC_ADD", "FUNC_SUBTRACT", "FUNC_REVERSE_SUBTRACT", "MIN", "MAX")
+MODES = ("TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN")
+DEPTH_FUNCS = ("<", "<=", ">", ">=", "==", "!=", "1")
+
+
+@functools.lru_cache(maxsize=1)
+def _gl_calls():
+    """glBlendColor and glDepthRange on the current (llvmpipe) context: moderngl wraps neither."""
+    egl = ctypes.CDLL(ctypes.util.find_library("EGL"))
+    egl.eglGetProcAddress.restype = ctypes.c_void_p
+    egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+    f, d = ctypes.c_float, ctypes.c_double
+    return (ctypes.CFUNCTYPE(None, f, f, f, f)(egl.eglGetProcAddress(b"glBlendColor")),
+            ctypes.CFUNCTYPE(None, d, d)(egl.eglGetProcAddress(b"glDepthRange")))
+
+
+def _blend_color_and_depth_range(mgl, ctx, rgba, near_far):
+    if mgl.__name__ == "moderngl":
+        blend_color, depth_range = _gl_calls()
+        blend_color(*rgba)
+        depth_range(*near_far)
+    else:
+        ctx.blend_color, ctx.depth_range = tuple(rgba), tuple(near_far)
+
+
+def random_state(seed: int, size=(53, 41)) -> dict:
+    """A random scene and pipeline state (plain numbers, for both runs)."""
+    rng = np.random.default_rng(seed)
+    w, h = size
+    n = int(rng.integers(12, 40))
+    pos = np.concatenate([rng.uniform(-1.2, 1.2, (n, 2)), rng.uniform(-0.9, 0.9, (n, 1)),
+                          np.ones((n, 1))], 1).astype(np.float32)
+    color = (rng.integers(0, 256, (n, 4)) / 255.0).astype(np.float32)
+    mode = MODES[seed % 3]
+    idx = rng.integers(0, n, int(rng.integers(20, 60))).astype(np.uint32)
+    idx[rng.random(len(idx)) < 0.1] = 0xFFFFFFFF                  # primitive restarts
+    vx, vy = (int(v) for v in rng.integers(-8, 12, 2))
+    state = dict(size=size, pos=pos, color=color, indices=idx, mode=mode,
+                 provoking=("FIRST_VERTEX_CONVENTION", "LAST_VERTEX_CONVENTION")[int(rng.integers(2))],
+                 front_face=("ccw", "cw")[int(rng.integers(2))],
+                 cull=None if rng.random() < 0.5 else ("back", "front")[int(rng.integers(2))],
+                 depth=None if rng.random() < 0.3 else DEPTH_FUNCS[int(rng.integers(len(DEPTH_FUNCS)))],
+                 depth_range=tuple(float(v) for v in rng.uniform(0, 1, 2).round(3)),
+                 viewport=(vx, vy, int(rng.integers(20, w + 10)), int(rng.integers(20, h + 10))),
+                 scissor=None if rng.random() < 0.4 else
+                 (int(rng.integers(0, 20)), int(rng.integers(0, 20)), int(rng.integers(5, 40)),
+                  int(rng.integers(5, 40))),
+                 color_mask=tuple(bool(b) for b in rng.random(4) < 0.75),
+                 clear=tuple(float(v) for v in rng.integers(0, 256, 4) / 255.0),
+                 blend=None)
+    if rng.random() < 0.6:
+        names = BLEND_FACTORS + tuple(EXTRA_FACTORS)
+        state["blend"] = tuple(names[int(i)] for i in rng.integers(0, len(names), 4))
+        state["equation"] = tuple(EQUATIONS[int(i)] for i in rng.integers(0, len(EQUATIONS), 2))
+        state["blend_color"] = tuple(float(v) for v in rng.integers(0, 256, 4) / 255.0)
+    return state
+
+
+def _factor(mgl, name):
+    return EXTRA_FACTORS[name] if name in EXTRA_FACTORS else getattr(mgl, name)
+
+
+def state_scene(mgl, ctx, seed, dtype="f1"):
+    """Draw random_state(seed) into an RGBA ``dtype`` texture + depth; colour and depth bytes."""
+    s = random_state(seed)
+    prog = ctx.program(vertex_shader=FLAT_VS, fragment_shader=FLAT_FS)
+    data = np.concatenate([s["pos"], s["color"]], 1)
+    vao = ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "4f 4f", "in_pos", "in_color")],
+                           ctx.buffer(s["indices"].tobytes()), 4)
+    fbo = ctx.framebuffer(color_attachments=[ctx.texture(s["size"], 4, dtype=dtype)],
+                          depth_attachment=ctx.depth_renderbuffer(s["size"]))
+    fbo.use()
+    fbo.clear(*s["clear"], depth=0.5)
+    flags = mgl.NOTHING
+    if s["cull"]:
+        flags |= mgl.CULL_FACE
+        ctx.cull_face = s["cull"]
+    ctx.front_face = s["front_face"]
+    ctx.provoking_vertex = getattr(mgl, s["provoking"])
+    if s["depth"]:
+        flags |= mgl.DEPTH_TEST
+        ctx.depth_func = s["depth"]
+    if s["blend"]:
+        flags |= mgl.BLEND
+        ctx.blend_func = tuple(_factor(mgl, f) for f in s["blend"])
+        ctx.blend_equation = tuple(getattr(mgl, e) for e in s["equation"])
+        _blend_color_and_depth_range(mgl, ctx, s["blend_color"], s["depth_range"])
+    else:
+        _blend_color_and_depth_range(mgl, ctx, (0.0, 0.0, 0.0, 0.0), s["depth_range"])
+    ctx.enable_only(flags)
+    fbo.viewport = s["viewport"]
+    fbo.scissor = s["scissor"]
+    fbo.color_mask = s["color_mask"]
+    fbo.use()                                  # moderngl applies the colour mask on use()
+    vao.render(getattr(mgl, s["mode"]))
+    fbo.color_mask = (True, True, True, True)
+    fbo.use()
+    out = fbo.read(components=4, dtype=dtype) + fbo.read(components=1, attachment=-1, dtype="f4")
+    _blend_color_and_depth_range(mgl, ctx, (0.0, 0.0, 0.0, 0.0), (0.0, 1.0))
+    fbo.scissor = None
+    ctx.front_face, ctx.provoking_vertex = "ccw", mgl.LAST_VERTEX_CONVENTION
+    return out
+
+
+def instanced_attributeless(mgl, ctx):
+    """A triangle strip per instance, placed by a per-instance attribute, coloured by
+    gl_VertexID and gl_InstanceID (exact multiples of 1/16 and 1/8)."""
+    prog = ctx.program(vertex_shader=INSTANCED_VS, fragment_shader=FLAT_FS)
+    quad = np.array([-1, -1, 1, -1, -1, 1, 1, 1, 0, 1.6], np.float32)
+    offsets = np.array([[x, y] for y in (-0.6, 0.0, 0.6) for x in (-0.6, 0.0, 0.6)], np.float32)
+    vao = ctx.vertex_array(prog, [(ctx.buffer(quad.tobytes()), "2f", "in_pos"),
+                                  (ctx.buffer(offsets.tobytes()), "2f/i", "in_offset")])
+    fbo = ctx.framebuffer(color_attachments=[ctx.texture((40, 40), 4)])
+    fbo.use()
+    fbo.clear(0.0, 0.0, 0.0, 1.0)
+    ctx.provoking_vertex = mgl.FIRST_VERTEX_CONVENTION
+    vao.render(mgl.TRIANGLE_STRIP, instances=9)
+    ctx.provoking_vertex = mgl.LAST_VERTEX_CONVENTION
+    return fbo.read(components=4)

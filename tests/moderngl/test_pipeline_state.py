@@ -1,0 +1,67 @@
+"""Random pipeline state, the same moderngl script on llvmpipe and on softgl.moderngl.
+
+Every draw picks at random: the primitive mode (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN)
+over an element array with primitive restarts, the provoking vertex, the front face and
+culling, the depth test and function, the depth range, a viewport that may overhang the
+framebuffer, the scissor box, the colour mask and (60 % of draws) glBlendFuncSeparate
+factors, glBlendEquationSeparate equations and the blend colour. softgl.moderngl maps all
+of it onto softgl.draw's keywords, so this is a differential test of the core state.
+
+Agreement (measured over the seeds below):
+- RGBA8 without blending: every pixel identical (coverage, fill rule, provoking vertex,
+  facing, scissor, viewport, masks are exact on both).
+- RGBA8 with blending: within 2/255, 99 % of pixels within 1/255 (75-100 % identical):
+  llvmpipe blends unorm8 buffers in 8-bit fixed point, softgl in float32 and rounds once.
+- RGBA32F: within 2e-6 (float32 blending, no rounding step on either).
+- Depth (24-bit buffers): within 1e-3 everywhere and 2e-5 on 90 % of the pixels: llvmpipe
+  evaluates float32 depth planes, whose error grows on the random slivers' steep slopes;
+  softgl interpolates in float64.
+"""
+import numpy as np
+import pytest
+
+import softgl.moderngl as softgl_moderngl
+from tests.moderngl import pipeline_scripts as scripts
+
+W, H = 53, 41
+
+
+def _run(gl, script, *args):
+    import moderngl
+
+    expected = script(moderngl, gl, *args)
+    gl.enable_only(moderngl.NOTHING)
+    return expected, script(softgl_moderngl, softgl_moderngl.create_standalone_context(), *args)
+
+
+def _split(data: bytes, dtype):
+    n = W * H * 4 * np.dtype(dtype).itemsize
+    return (np.frombuffer(data[:n], dtype).reshape(H, W, 4).astype(np.float64),
+            np.frombuffer(data[n:], np.float32).reshape(H, W))
+
+
+@pytest.mark.parametrize("seed", range(18))
+def test_random_state_rgba8_matches_llvmpipe(gl, seed):
+    expected, got = _run(gl, scripts.state_scene, seed, "f1")
+    (ca, da), (cb, db) = _split(expected, np.uint8), _split(got, np.uint8)
+    diff = np.abs(ca - cb)
+    if scripts.random_state(seed)["blend"] is None:
+        assert diff.max() == 0, f"{np.count_nonzero(diff.any(-1))} pixels differ"
+    else:
+        assert diff.max() <= 2
+        assert np.mean(diff.max(-1) <= 1) >= 0.99
+    dd = np.abs(da - db)
+    assert dd.max() <= 1e-3
+    assert np.mean(dd <= 2e-5) >= 0.9
+
+
+@pytest.mark.parametrize("seed", range(0, 18, 3))
+def test_random_state_rgba32f_matches_llvmpipe(gl, seed):
+    expected, got = _run(gl, scripts.state_scene, seed, "f4")
+    (ca, _), (cb, _) = _split(expected, np.float32), _split(got, np.float32)
+    np.testing.assert_allclose(cb, ca, rtol=0, atol=2e-6)
+
+
+def test_instancing_with_vertex_and_instance_ids_matches_llvmpipe(gl):
+    expected, got = _run(gl, scripts.instanced_attributeless)
+    assert got == expected
