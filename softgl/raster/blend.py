@@ -168,7 +168,11 @@ def _store_array(fmt: int, v: np.ndarray) -> np.ndarray:
 def write_array(bstate, bcolor, cmask, fmt: int, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     """Reference path: the stored colours (k, 4) float32 after writing sources ``src`` over
     destinations ``dst`` (both (k, 4) float32)."""
-    src = np.asarray(src, np.float32)
+    with np.errstate(all="ignore"):        # NaN and overflow propagate as GL's arithmetic does
+        return _write_array(bstate, bcolor, cmask, fmt, np.asarray(src, np.float32), dst)
+
+
+def _write_array(bstate, bcolor, cmask, fmt, src, dst):
     if bstate[0] == 0:
         v = src
     else:

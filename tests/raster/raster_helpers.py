@@ -56,3 +56,12 @@ def jittered_grid(rng, nx, ny, lo=-1.3, hi=1.3, jitter=0.2, w_range=(1.0, 1.0), 
     t1 = np.where(flip[:, None], np.stack([a, b, d], 1), np.stack([a, b, c], 1))
     t2 = np.where(flip[:, None], np.stack([a, d, c], 1), np.stack([b, d, c], 1))
     return pos.astype(np.float32), np.concatenate([t1, t2])
+
+
+def assert_same_bits(a, b):
+    """float32 arrays equal bit for bit (so -0.0 differs from +0.0), NaN wherever the other is NaN."""
+    a, b = np.ascontiguousarray(a, np.float32), np.ascontiguousarray(b, np.float32)
+    assert a.shape == b.shape, (a.shape, b.shape)
+    nan = np.isnan(a)
+    np.testing.assert_array_equal(nan, np.isnan(b))
+    np.testing.assert_array_equal(np.where(nan, 0, a.view(np.uint32)), np.where(nan, 0, b.view(np.uint32)))
