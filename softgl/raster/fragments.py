@@ -15,8 +15,10 @@ Per fragment at pixel centre (x + 0.5, y + 0.5), with window-space barycentrics 
 - ``flat`` varyings: the provoking (last) vertex of the source triangle (§13.6);
 - ``gl_FrontFacing`` (k,) bool from the sign of the window-space area (§14.6.1).
 
-Interpolation has a numpy reference and a numba fast path that computes the same
-float64 expressions in the same order.
+Interpolation is written once: the numpy reference ``interpolate_reference`` and its
+scalar numba twins ``triangle_weights`` / ``fragment_weights`` / ``interpolated``, the
+same float64 expressions in the same order, which both the fast path here and the
+fragment kernels softgl.compile generates call.
 """
 from __future__ import annotations
 
@@ -24,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..numba_config import njit_parallel, prange
+from ..numba_config import njit_numpy_errors, njit_parallel, prange
 from .setup import Triangles, edge_values
 
 
@@ -53,7 +55,7 @@ class Quads:
 
 def interpolate_reference(tri: Triangles, quads: Quads, smooth: np.ndarray):
     """numpy path: gl_FragCoord (4r, 4) float32, smooth varyings (4r, C) float32,
-    gl_FrontFacing (4r,) bool."""
+    gl_FrontFacing (4r,) bool. The expressions are fragment_weights', vectorized."""
     x, y, _ = quads.fragment_pixels()
     t = np.repeat(quads.tri, 4)
     e = edge_values(tri, t, x, y).astype(np.float64)
@@ -69,39 +71,54 @@ def interpolate_reference(tri: Triangles, quads: Quads, smooth: np.ndarray):
     return frag_coord, values.astype(np.float32), tri.front[t]
 
 
+@njit_numpy_errors
+def triangle_weights(inv_w, area2, t):
+    """Scalar twin, per triangle: w_i = (1 / w_i) / (2 area), so that b_i / w_i = E_i w_i."""
+    a = np.float64(area2[t])
+    return inv_w[t, 0] / a, inv_w[t, 1] / a, inv_w[t, 2] / a
+
+
+@njit_numpy_errors
+def fragment_weights(edge, zs, t, x, y, w0, w1, w2):
+    """Scalar twin of interpolate_reference at pixel (x, y) of triangle t: the
+    perspective-correct weights p_i (eq. 14.9, sum 1), 1 / w and window depth z_w (eq. 14.10),
+    all float64, the same expressions in the same order."""
+    e0 = np.float64(edge[t, 0, 0] + x * edge[t, 0, 1] + y * edge[t, 0, 2])
+    e1 = np.float64(edge[t, 1, 0] + x * edge[t, 1, 1] + y * edge[t, 1, 2])
+    e2 = np.float64(edge[t, 2, 0] + x * edge[t, 2, 1] + y * edge[t, 2, 2])
+    p0, p1, p2 = e0 * w0, e1 * w1, e2 * w2
+    one_over_w = p0 + p1 + p2
+    z = e0 * zs[t, 0] + e1 * zs[t, 1] + e2 * zs[t, 2]
+    s = 1.0 / one_over_w
+    return p0 * s, p1 * s, p2 * s, one_over_w, z
+
+
+@njit_numpy_errors
+def interpolated(p0, p1, p2, smooth, i0, i1, i2, c):
+    """Scalar twin: varying column c at weights p_i of vertices i_i, rounded to float32."""
+    return np.float32(p0 * smooth[i0, c] + p1 * smooth[i1, c] + p2 * smooth[i2, c])
+
+
 @njit_parallel
 def _interpolate(qx, qy, qtri, vert, edge, area2, zs, inv_w, front, smooth,
                  frag_coord, values, facing):
     for r in prange(len(qtri)):
         t = qtri[r]
-        a = np.float64(area2[t])
-        w0, w1, w2 = inv_w[t, 0] / a, inv_w[t, 1] / a, inv_w[t, 2] / a
+        w0, w1, w2 = triangle_weights(inv_w, area2, t)
         v0, v1, v2 = vert[t, 0], vert[t, 1], vert[t, 2]
-        # E_i at the quad's pixel (qx, qy), then exact int64 steps to its other 3 pixels.
-        b0 = edge[t, 0, 0] + qx[r] * edge[t, 0, 1] + qy[r] * edge[t, 0, 2]
-        b1 = edge[t, 1, 0] + qx[r] * edge[t, 1, 1] + qy[r] * edge[t, 1, 2]
-        b2 = edge[t, 2, 0] + qx[r] * edge[t, 2, 1] + qy[r] * edge[t, 2, 2]
-        zs0, zs1, zs2 = zs[t, 0], zs[t, 1], zs[t, 2]
         fr = front[t]
         for j in range(4):
             k = 4 * r + j
-            jx, jy = j & 1, j >> 1
-            x = qx[r] + jx
-            y = qy[r] + jy
-            e0 = np.float64(b0 + jx * edge[t, 0, 1] + jy * edge[t, 0, 2])
-            e1 = np.float64(b1 + jx * edge[t, 1, 1] + jy * edge[t, 1, 2])
-            e2 = np.float64(b2 + jx * edge[t, 2, 1] + jy * edge[t, 2, 2])
-            p0, p1, p2 = e0 * w0, e1 * w1, e2 * w2
-            one_over_w = p0 + p1 + p2
+            x = qx[r] + (j & 1)
+            y = qy[r] + (j >> 1)
+            p0, p1, p2, one_over_w, z = fragment_weights(edge, zs, t, x, y, w0, w1, w2)
             frag_coord[k, 0] = x + 0.5
             frag_coord[k, 1] = y + 0.5
-            frag_coord[k, 2] = e0 * zs0 + e1 * zs1 + e2 * zs2
+            frag_coord[k, 2] = z
             frag_coord[k, 3] = one_over_w
             facing[k] = fr
-            s = 1.0 / one_over_w
-            p0, p1, p2 = p0 * s, p1 * s, p2 * s
             for c in range(smooth.shape[1]):
-                values[k, c] = p0 * smooth[v0, c] + p1 * smooth[v1, c] + p2 * smooth[v2, c]
+                values[k, c] = interpolated(p0, p1, p2, smooth, v0, v1, v2, c)
 
 
 def interpolate_numba(tri: Triangles, quads: Quads, smooth: np.ndarray):
