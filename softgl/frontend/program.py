@@ -273,7 +273,8 @@ class GLSLProgram:
 
     def program(self, compile="auto") -> Program:
         flat = tuple(src for src, t, interp in self.varyings.values() if interp == "flat")
-        p = Program(vertex=self.run_vertex, fragment=self.run_fragment, flat=flat,
+        linear = tuple(src for src, t, interp in self.varyings.values() if interp == "noperspective")
+        p = Program(vertex=self.run_vertex, fragment=self.run_fragment, flat=flat, noperspective=linear,
                     discard=self.fragment.discards, compile=compile)
         p.glsl = self
         return p

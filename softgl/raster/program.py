@@ -13,17 +13,54 @@ knows statically that a shader contains ``discard``, which turns off early depth
 """
 from __future__ import annotations
 
+import numpy as np
+
 from ..glsl.derivatives import check_precision
 
 
+class _WindowLinear:
+    """The fragment shader's ``f`` with ``noperspective`` varyings interpolated linearly in
+    window space (GL 4.6 §14.6.1 eq. 14.11, GLSL §4.5).
+
+    The vertex stage stores such a varying premultiplied by its vertex's clip w, so the
+    perspective-correct rule of fragments.py yields sum_i b_i g_i / (1 / w), which times
+    gl_FragCoord.w (= 1 / w) is the window-space sum_i b_i g_i; clipping (clip.py, linear
+    in clip space) keeps the identity, as lerp(g w) / lerp(w) is the window-linear value
+    at the new vertex. One interpolation rule serves all three qualifiers, compiled or not.
+    """
+
+    def __init__(self, f, names):
+        self._f, self._names = f, names
+
+    def __getattr__(self, name):
+        value = getattr(self._f, name)
+        if name not in self._names:
+            return value
+        fc = self._f.gl_FragCoord
+        if isinstance(value, np.ndarray):      # (k, ...) arrays
+            return value * fc[:, 3].reshape((-1,) + (1,) * (value.ndim - 1))
+        return value * (fc[..., 3] if value.vshape == () else fc[..., 3:4])   # traced, no k axis
+
+
+def _window_linear(fragment, names):
+    def fs(f, u):
+        return fragment(_WindowLinear(f, names), u)
+    fs.__qualname__ = getattr(fragment, "__qualname__", "fragment")
+    return fs
+
+
 class Program:
-    """Program(vertex=vs, fragment=fs, *, flat=(), discard=False, compile="auto", derivatives="fine").
+    """Program(vertex=vs, fragment=fs, *, flat=(), noperspective=(), discard=False, compile="auto",
+    derivatives="fine").
 
     Args:
         vertex: the vertex shader ``vs(v, u) -> dict``.
         fragment: the fragment shader ``fs(f, u) -> (k, 4) float32``.
         flat: names of varyings declared ``flat``: not interpolated, every fragment of a
-            triangle gets the value of its provoking (last) vertex (GL 4.6 §13.6).
+            triangle gets the value of its provoking vertex (GL 4.6 §13.6; the last one
+            unless draw(provoking_vertex=FIRST_VERTEX_CONVENTION)).
+        noperspective: names of varyings declared ``noperspective``: interpolated linearly
+            in window space (§14.6.1 eq. 14.11) instead of perspective-correctly.
         discard: True if ``fs`` may call ``f.discard(mask)``.
         compile: "auto" (default) runs ``fs`` as one fused numba kernel (softgl.compile)
             when it traces, else eagerly with one CompileFallbackWarning naming the
@@ -43,16 +80,20 @@ class Program:
     are keyword-only, so they can be added without breaking callers.
     """
 
-    def __init__(self, vertex, fragment, *, flat=(), discard: bool = False, compile="auto",
-                 derivatives: str = "fine"):
+    def __init__(self, vertex, fragment, *, flat=(), noperspective=(), discard: bool = False,
+                 compile="auto", derivatives: str = "fine"):
         for name, fn in (("vertex", vertex), ("fragment", fragment)):
             if not callable(fn):
                 raise TypeError(f"{name}: expected a callable shader, got {type(fn).__name__}")
-        if isinstance(flat, str):
-            flat = (flat,)
+        flat = (flat,) if isinstance(flat, str) else tuple(flat)
+        noperspective = (noperspective,) if isinstance(noperspective, str) else tuple(noperspective)
+        both = set(flat) & set(noperspective)
+        if both:
+            raise ValueError(f"noperspective: {sorted(both)} are also flat")
         self.vertex = vertex
-        self.fragment = fragment
-        self.flat = tuple(flat)
+        self.fragment = _window_linear(fragment, noperspective) if noperspective else fragment
+        self.flat = flat
+        self.noperspective = noperspective
         self.discard = bool(discard)
         if compile not in (True, False, "auto"):
             raise ValueError(f"compile: expected True, False or 'auto', got {compile!r}")

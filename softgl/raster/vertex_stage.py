@@ -2,7 +2,8 @@
 
 The shader's outputs are checked here, at the public boundary, and packed for the rest
 of the pipeline: positions as float64 clip coordinates, the interpolated varyings as
-columns of one float32 matrix, the ``flat`` ones kept aside (they are never interpolated).
+columns of one float32 matrix (``noperspective`` ones premultiplied by the vertex's clip w,
+see program._WindowLinear), the ``flat`` ones kept aside (they are never interpolated).
 """
 from __future__ import annotations
 
@@ -123,6 +124,13 @@ def run_vertex_stage(program, attributes, uniforms, instances: int = 1, divisors
     missing = [k for k in program.flat if k not in outputs]
     if missing:
         raise ValueError(f"Program flat: varyings {missing} are not vertex shader outputs")
+    missing = [k for k in program.noperspective if k not in outputs]
+    if missing:
+        raise ValueError(f"Program noperspective: varyings {missing} are not vertex shader outputs")
+    w = position[:, 3].astype(np.float64)
+    for k in program.noperspective:        # premultiplied by w (program._WindowLinear)
+        a = np.asarray(outputs[k])
+        outputs = dict(outputs, **{k: a * w.reshape((-1,) + (1,) * (a.ndim - 1)) if len(a) == n else a})
     smooth, smooth_layout = _pack(outputs, [k for k in varyings if k not in program.flat], n)
     flat, flat_layout = _pack(outputs, list(program.flat), n)
     return (VertexOutput(n, position.astype(np.float64), smooth, smooth_layout, flat, flat_layout, clip),

@@ -155,3 +155,43 @@ def instanced_attributeless(mgl, ctx):
     vao.render(mgl.TRIANGLE_STRIP, instances=9)
     ctx.provoking_vertex = mgl.LAST_VERTEX_CONVENTION
     return fbo.read(components=4)
+
+
+QUALIFIERS_VS = """#version 330
+in vec4 in_pos;
+in vec4 in_value;
+noperspective out vec4 v_linear;
+smooth out vec4 v_smooth;
+flat out vec4 v_flat;
+void main() { v_linear = in_value; v_smooth = in_value; v_flat = in_value; gl_Position = in_pos; }
+"""
+QUALIFIERS_FS = """#version 330
+noperspective in vec4 v_linear;
+smooth in vec4 v_smooth;
+flat in vec4 v_flat;
+uniform int which;
+out vec4 color;
+void main() { color = which == 0 ? v_linear : which == 1 ? v_smooth : v_flat; }
+"""
+
+
+def interpolation_qualifiers(mgl, ctx, seed):
+    """Random triangles under strong perspective (w from 0.3 to 3, some crossing the near
+    plane); each qualifier's values into an RGBA32F target, one draw each."""
+    rng = np.random.default_rng(seed)
+    n = 3 * 12
+    w = rng.uniform(0.3, 3.0, (n, 1))
+    pos = np.concatenate([rng.uniform(-1.2, 1.2, (n, 2)) * w, rng.uniform(-1.3, 1.0, (n, 1)) * w, w], 1)
+    value = rng.random((n, 4))
+    prog = ctx.program(vertex_shader=QUALIFIERS_VS, fragment_shader=QUALIFIERS_FS)
+    data = np.concatenate([pos, value], 1).astype(np.float32)
+    vao = ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "4f 4f", "in_pos", "in_value")])
+    out = b""
+    for which in range(3):
+        fbo = ctx.framebuffer(color_attachments=[ctx.texture((48, 40), 4, dtype="f4")])
+        fbo.use()
+        fbo.clear(-1.0, -1.0, -1.0, -1.0)
+        prog["which"].value = which
+        vao.render(mgl.TRIANGLES)
+        out += fbo.read(components=4, dtype="f4")
+    return out

@@ -65,3 +65,24 @@ def test_random_state_rgba32f_matches_llvmpipe(gl, seed):
 def test_instancing_with_vertex_and_instance_ids_matches_llvmpipe(gl):
     expected, got = _run(gl, scripts.instanced_attributeless)
     assert got == expected
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_interpolation_qualifiers_match_llvmpipe(gl, seed):
+    """noperspective (window-linear), smooth (perspective-correct) and flat, compiled, under
+    strong perspective and near-plane clipping: same coverage; flat exact; the others within
+    2e-3 (1.6e-4 for 99 % of pixels), llvmpipe evaluating float32 planes. noperspective
+    and smooth differ from each other by far more than that."""
+    import warnings
+
+    from softgl.compile import CompileFallbackWarning
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CompileFallbackWarning)
+        expected, got = _run(gl, scripts.interpolation_qualifiers, seed)
+    a, b = (np.frombuffer(x, np.float32).reshape(3, 40, 48, 4) for x in (expected, got))
+    covered = a[..., 0] >= 0
+    np.testing.assert_array_equal(covered, b[..., 0] >= 0)
+    d = np.abs(a - b)[covered]
+    assert d.max() <= 2e-3 and np.quantile(d, 0.99) <= 2e-4
+    np.testing.assert_array_equal(a[2], b[2])
+    assert np.abs(b[0] - b[1])[covered[0]].max() > 0.05

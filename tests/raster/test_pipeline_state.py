@@ -202,3 +202,29 @@ def test_bad_state_is_named(options, match):
         render(tri, 4, 4, **options)
     with pytest.raises(ValueError, match="color_format"):
         sg.Framebuffer(4, 4, color_format="rgb565")
+
+
+@pytest.mark.filterwarnings("error::softgl.compile.CompileFallbackWarning")
+@pytest.mark.parametrize("compile", [False, "auto"])
+def test_noperspective_is_linear_in_window_space(backend, compile):
+    """A varying equal to each vertex's window (x, y) interpolates, noperspective, to the
+    pixel centre itself (a linear function of window space), under strong perspective
+    and with a vertex behind the near plane (clipped)."""
+    pos = np.array([[-0.9, -0.8, 0.2, 0.4], [2.4, -0.3, 0.5, 3.0], [-0.2, 1.1, -1.6, 1.1]], np.float64)
+    window = np.stack([(pos[:, 0] / pos[:, 3] + 1) * W / 2, (pos[:, 1] / pos[:, 3] + 1) * H / 2], 1)
+
+    def vs(v, u):
+        return {"gl_Position": v.a_pos, "v_win": v.a_win, "v_smooth": v.a_win}
+
+    def fs(f, u):
+        return sg.vec4(f.v_win, f.v_smooth)
+    prog = sg.Program(vertex=vs, fragment=fs, noperspective=("v_win",), compile=compile)
+    fb = sg.Framebuffer(W, H)
+    fb.clear((-1, -1, -1, -1))
+    with sg.use_backend(backend):
+        sg.draw(fb, prog, {"a_pos": pos, "a_win": window.astype(np.float32)}, depth_test=False)
+    ys, xs = np.nonzero(fb.color[..., 0] >= 0)
+    assert len(xs) > 50
+    centre = np.stack([xs + 0.5, ys + 0.5], 1)
+    np.testing.assert_allclose(fb.color[ys, xs, :2], centre, atol=2e-4 * W)
+    assert np.abs(fb.color[ys, xs, 2:] - centre).max() > 1.0          # smooth is not linear
