@@ -3,7 +3,8 @@
 See draw.py for the stages and the files that implement them.
 """
 from .blend import BLEND_MODES
-from .depth import ALWAYS, DEPTH_FUNCS, EQUAL, GEQUAL, GREATER, LEQUAL, LESS, NEVER, NOTEQUAL
+from .depth import (ALWAYS, DEPTH_COMPONENT24, DEPTH_COMPONENT32F, DEPTH_FUNCS, EQUAL, GEQUAL,
+                    GREATER, LEQUAL, LESS, NEVER, NOTEQUAL)
 from .draw import draw
 from .framebuffer import RGBA8, RGBA16F, RGBA32F, Framebuffer
 from .program import Program
@@ -17,7 +18,7 @@ from .state import (CCW, CONSTANT_ALPHA, CONSTANT_COLOR, CW, DST_ALPHA, DST_COLO
 
 __all__ = ["Framebuffer", "Program", "draw", "BLEND_MODES", "DEPTH_FUNCS",
            "NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS",
-           "RGBA8", "RGBA16F", "RGBA32F",
+           "RGBA8", "RGBA16F", "RGBA32F", "DEPTH_COMPONENT24", "DEPTH_COMPONENT32F",
            "POINTS", "LINES", "LINE_LOOP", "LINE_STRIP", "TRIANGLES", "TRIANGLE_STRIP",
            "TRIANGLE_FAN", "FIRST_VERTEX_CONVENTION", "LAST_VERTEX_CONVENTION", "CW", "CCW",
            "ZERO", "ONE", "SRC_COLOR", "ONE_MINUS_SRC_COLOR", "SRC_ALPHA", "ONE_MINUS_SRC_ALPHA",

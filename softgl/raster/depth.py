@@ -4,6 +4,11 @@ A fragment passes if ``z_fragment <func> z_buffer``; if it passes and depth writ
 on, its depth replaces the stored one. With the test disabled no fragment is rejected
 and the depth buffer is never written (§17.3.4). Functions are named as in GL, by
 string or by their GL enum value.
+
+The depth buffer's format decides what a fragment's depth is tested and stored as
+(§13.8.1, §2.3.5.2): DEPTH_COMPONENT32F keeps the float32 window z; DEPTH_COMPONENT24
+converts it to 24-bit fixed point, round(z (2^24 - 1)), held in ``fb.depth`` as the
+float32 nearest to k / (2^24 - 1) (distinct k stay distinct and ordered).
 """
 from __future__ import annotations
 
@@ -14,6 +19,26 @@ from ..numba_config import njit
 
 NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(0x0200, 0x0208)
 DEPTH_FUNCS = COMPARE_FUNCS
+DEPTH_COMPONENT24, DEPTH_COMPONENT32F = 0x81A6, 0x8CAC
+DEPTH_FORMATS = {DEPTH_COMPONENT32F: "depth32f", DEPTH_COMPONENT24: "depth24"}
+#: depth format -> kernel code
+DEPTH_CODES = {DEPTH_COMPONENT32F: 0, DEPTH_COMPONENT24: 1}
+_TOP24 = np.float64(2 ** 24 - 1)
+
+
+@njit
+def stored_depth(fmt: int, z):
+    """Fast path: the window depth ``z`` (float32) as a buffer of format code ``fmt`` holds it."""
+    if fmt == 1:
+        return np.float32(np.rint(np.float64(z) * _TOP24) / _TOP24)
+    return z
+
+
+def stored_depth_array(fmt: int, z: np.ndarray) -> np.ndarray:
+    """Reference path of stored_depth over an array."""
+    if fmt == 1:
+        return (np.rint(z.astype(np.float64) * _TOP24) / _TOP24).astype(np.float32)
+    return z
 
 
 def depth_func_code(depth_func) -> int:

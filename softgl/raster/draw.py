@@ -46,7 +46,7 @@ from . import rasterize_numba, rasterize_reference
 from .assembly import assemble, check_cull_face
 from .blend import ColorWrite
 from .clip import clip_triangles
-from .depth import depth_func_code
+from .depth import depth_func_code, stored_depth_array
 from .fragments import Quads, build_fragments, interpolate_numba, interpolate_reference
 from .framebuffer import MAX_SIZE, Framebuffer
 from .program import Program
@@ -199,11 +199,13 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         return
     test = bool(depth_test)
     if test and out.bstate[0] == 0 and not program.discard:
-        quads = raster.visible_quads(tri, fb.depth, code, bool(depth_write))
+        quads = raster.visible_quads(tri, fb.depth, code, bool(depth_write), fb.depth_code)
         test = False                       # already resolved: each record writes what it won
     else:
         quads = raster.covered_quads(tri, fb.width, fb.height)
     if len(quads) == 0:
         return
     color, z, keep = _shade(program, tri, quads, vout, clipped, orig_tris, u, interpolate)
+    if test and fb.depth_code:
+        z = stored_depth_array(fb.depth_code, z)
     raster.resolve(quads, z, color, keep, fb.color, fb.depth, test, code, bool(depth_write), out)

@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from .blend import FORMAT_RGBA8, FORMAT_RGBA16F, FORMAT_RGBA32F, write_array
+from .depth import DEPTH_CODES, DEPTH_COMPONENT24, DEPTH_COMPONENT32F, DEPTH_FORMATS, stored_depth_array
 from .state import gl_enum
 
 RGBA8, RGBA16F, RGBA32F = 0x8058, 0x881A, 0x8814
@@ -37,18 +38,21 @@ class Framebuffer:
     """A ``width`` x ``height`` render target.
 
     ``color_format``: RGBA32F (default; not clamped, §17.3.6), RGBA16F or RGBA8 (GL enums
-    or "rgba32f", "rgba16f", "rgba8").
+    or "rgba32f", "rgba16f", "rgba8"). ``depth_format``: DEPTH_COMPONENT32F (default) or
+    DEPTH_COMPONENT24 ("depth32f", "depth24"; depth.py).
 
     Attributes:
         color: (height, width, 4) float32, RGBA, the values the format stores.
         depth: (height, width) float32 window depth in [0, 1].
     """
 
-    def __init__(self, width: int, height: int, *, color_format=RGBA32F):
+    def __init__(self, width: int, height: int, *, color_format=RGBA32F, depth_format=DEPTH_COMPONENT32F):
         self.width = _size("width", width)
         self.height = _size("height", height)
         self.color_format = gl_enum("color_format", color_format, COLOR_FORMATS)
         self.format_code = _FORMAT_CODES[self.color_format]
+        self.depth_format = gl_enum("depth_format", depth_format, DEPTH_FORMATS)
+        self.depth_code = DEPTH_CODES[self.depth_format]
         self.color = np.zeros((self.height, self.width, 4), np.float32)
         self.depth = np.ones((self.height, self.width), np.float32)
 
@@ -64,7 +68,7 @@ class Framebuffer:
                             self.format_code, c[None], c[None])[0]
         self.color[0] = c                  # one row, then whole rows: fast wide copies
         self.color[1:] = self.color[0]
-        self.depth.fill(depth)
+        self.depth.fill(stored_depth_array(self.depth_code, np.float32([depth]))[0])
 
     def save(self, path) -> None:
         """Write the colour buffer to an image file (PNG, JPEG, EXR, ...; see :func:`softgl.io.write_image`)."""

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from .blend import ColorWrite, write_array
-from .depth import depth_pass_array
+from .depth import depth_pass_array, stored_depth_array
 from .fragments import Quads
 from .setup import Triangles, depth_from_edges, edge_values
 
@@ -53,7 +53,7 @@ def _layers(x: np.ndarray, y: np.ndarray, width: int):
         yield np.flatnonzero(rank == layer)
 
 
-def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool) -> np.ndarray:
+def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0) -> np.ndarray:
     """Depth-only pass (early depth test): the last triangle to pass at each pixel.
 
     Updates ``depth`` (H, W) float32 in place if ``write``; returns (H, W) int32 triangle
@@ -64,7 +64,7 @@ def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool) -> np.
     x, y, covered = quads.fragment_pixels()
     t = np.repeat(quads.tri, 4)
     x, y, t = x[covered], y[covered], t[covered]
-    z = depth_from_edges(tri, t, edge_values(tri, t, x, y))
+    z = stored_depth_array(dfmt, depth_from_edges(tri, t, edge_values(tri, t, x, y)))
     winner = np.full(depth.shape, -1, np.int32)
     for f in _layers(x, y, width):
         f = f[depth_pass_array(code, z[f], depth[y[f], x[f]])]
@@ -74,9 +74,9 @@ def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool) -> np.
     return winner
 
 
-def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool) -> Quads:
+def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0) -> Quads:
     """Early depth pass and the (quad, triangle) records of the pixels each triangle won."""
-    return winner_quads(visibility(tri, depth, code, write))
+    return winner_quads(visibility(tri, depth, code, write, dfmt))
 
 
 def winner_quads(winner: np.ndarray) -> Quads:

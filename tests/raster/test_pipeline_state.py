@@ -70,6 +70,28 @@ def test_float16_rounding_matches_numpy_on_every_binade():
         assert_same_bits(color[0, :, 0], v.astype(np.float16).astype(np.float32))
 
 
+def test_depth24_tests_and_stores_24_bit_depth(backend):
+    """Two coplanar triangles whose window depths differ by a quarter of a 24-bit step (one
+    float32 ulp there) are equal in a 24-bit buffer (depth_func "equal" passes) and not
+    in a float one; a 24-bit buffer stores k / (2^24 - 1)."""
+    top = 2 ** 24 - 1
+    k = 2516582
+    z = k / top                                  # window depth ~0.15, exactly on step k
+    tri = np.array([[-1, -1, 2 * z - 1, 1], [3, -1, 2 * z - 1, 1], [-1, 3, 2 * z - 1, 1]], np.float64)
+    near = tri.copy()
+    near[:, 2] += 2 * 2.0 ** -26
+    for fmt, passes in ((sg.DEPTH_COMPONENT24, True), (sg.DEPTH_COMPONENT32F, False)):
+        fb = sg.Framebuffer(4, 4, depth_format=fmt)
+        with sg.use_backend(backend):
+            sg.draw(fb, passthrough(compile=False), {"a_pos": tri, "a_color": np.ones((3, 4))},
+                    depth_func="always")
+            stored = fb.depth.copy()
+            sg.draw(fb, passthrough(compile=False), {"a_pos": near, "a_color": np.zeros((3, 4))},
+                    depth_func="equal")
+        assert (fb.color[..., 0] == 0).all() == passes
+        assert (stored == np.float32(k / top)).all()
+
+
 def test_rgba8_stores_round_half_even_of_255c():
     fb = sg.Framebuffer(4, 1, color_format=sg.RGBA8)
     fb.clear((0.5 / 255, 1.5 / 255, 2.0, -1.0))
@@ -143,7 +165,8 @@ def stateful_scenes(draw):
         options["blend"] = [draw(st.sampled_from(list(state.BLEND_FACTORS))) for _ in range(4)]
         options["blend_equation"] = [draw(st.sampled_from(list(state.BLEND_EQUATIONS))) for _ in range(2)]
         options["blend_color"] = tuple(rng.random(4))
-    fmt = draw(st.sampled_from([sg.RGBA32F, sg.RGBA16F, sg.RGBA8]))
+    fmt = (draw(st.sampled_from([sg.RGBA32F, sg.RGBA16F, sg.RGBA8])),
+           draw(st.sampled_from([sg.DEPTH_COMPONENT32F, sg.DEPTH_COMPONENT24])))
     indices = None
     if draw(st.booleans()):
         indices = rng.integers(0, n + 1, 3 * n)
@@ -152,7 +175,7 @@ def stateful_scenes(draw):
 
 
 def _draw(pos, color, indices, options, fmt, flat, backend):
-    fb = sg.Framebuffer(W, H, color_format=fmt)
+    fb = sg.Framebuffer(W, H, color_format=fmt[0], depth_format=fmt[1])
     fb.clear((0.25, 0.5, 0.75, 0.5), 0.6)
     with sg.use_backend(backend):
         sg.draw(fb, passthrough(flat=("v_color",) if flat else ()), {"a_pos": pos, "a_color": color},
