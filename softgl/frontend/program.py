@@ -236,6 +236,36 @@ class GLSLProgram:
         self.fragment = compile_stage(fragment, "fragment")
         self.varyings = self._link()
         self.uniform_defaults = self._uniform_initializers()
+        self.output_slots = self._output_slots(fragment)
+
+    def _output_slots(self, source: str) -> list:
+        """Per colour output location 0..N-1 (GL 4.6 §17.4.1): (name, array element or None)
+        of what the fragment stage writes there, or None. ``gl_FragColor`` is location 0;
+        ``gl_FragData[i]`` location i (as many as its constant indices reach, else
+        MAX_DRAW_BUFFERS); user outputs take their layout(location), the others the free
+        locations in declaration order (GL leaves those to the linker), arrays one per element."""
+        st = self.fragment
+        if "gl_FragColor" in st.builtins_used:
+            return [("gl_FragColor", None)]
+        if "gl_FragData" in st.builtins_used:
+            used = re.findall(r"gl_FragData\s*\[\s*([^\]]*?)\s*\]", source)
+            count = max(int(i) for i in used) + 1 if all(i.isdigit() for i in used) else 8
+            return [("gl_FragData", i) for i in range(count)]
+        slots: dict[int, tuple] = {}
+        outs = list(st.outputs().items())
+        for explicit in (True, False):
+            for name, var in outs:
+                if (var.location is not None) != explicit:
+                    continue
+                size = var.type.dims[0] if var.type.dims else 1
+                loc = var.location if explicit else next(i for i in range(8) if all(
+                    i + k not in slots for k in range(size)))
+                for k in range(size):
+                    if loc + k in slots:
+                        raise GLSLError(f"fragment outputs '{slots[loc + k][0]}' and '{name}' share "
+                                        f"location {loc + k}", stage="link")
+                    slots[loc + k] = (name, k if var.type.dims else None)
+        return [slots.get(i) for i in range(max(slots, default=-1) + 1)] or [None]
 
     def _uniform_initializers(self) -> dict:
         """Initial values of uniforms with initializers (GLSL 1.20 §4.3.5): one uniform
@@ -275,7 +305,8 @@ class GLSLProgram:
         flat = tuple(src for src, t, interp in self.varyings.values() if interp == "flat")
         linear = tuple(src for src, t, interp in self.varyings.values() if interp == "noperspective")
         p = Program(vertex=self.run_vertex, fragment=self.run_fragment, flat=flat, noperspective=linear,
-                    discard=self.fragment.discards, compile=compile)
+                    discard=self.fragment.discards, compile=compile, outputs=len(self.output_slots),
+                    writes_depth="gl_FragDepth" in self.fragment.builtins_used)
         p.glsl = self
         return p
 
@@ -385,22 +416,22 @@ class GLSLProgram:
             st.run(G)
         if st.discards and G._discard is not False:
             f.discard(np.broadcast_to(np.asarray(G._discard), (n,)).copy())
-        return self._colour(G, n)
+        if "gl_FragDepth" in st.builtins_used and not traced:
+            f.gl_FragDepth = np.broadcast_to(np.asarray(G.gl_FragDepth, np.float32).reshape(-1), (n,))
+        colours = [self._colour(G, n, slot) for slot in self.output_slots]
+        return colours[0] if len(colours) == 1 else tuple(colours)
 
-    def _colour(self, G, n):
-        st = self.fragment
-        if "gl_FragColor" in st.builtins_used:
-            c = G.gl_FragColor
-        elif "gl_FragData" in st.builtins_used:
-            c = G.gl_FragData[:, 0]
-        else:
-            outs = list(st.outputs().items())
-            if not outs:
-                return np.zeros((n, 4), np.float32)
-            name, var = outs[0]            # the first declared output is location 0
-            c = getattr(G, name)
-            if var.type.size < 4:          # a float / vec2 / vec3 output: (x, y, 0, 1) as GL writes it
-                c = vector(np.float32, 4, c, *[np.array([[v]], np.float32) for v in (0, 0, 1)[var.type.size - 1:]])
+    def _colour(self, G, n, slot):
+        """The colour at one output location (None: nothing written there)."""
+        if slot is None:
+            return np.zeros((n, 4), np.float32) if len(self.output_slots) == 1 else None
+        name, element = slot
+        c = getattr(G, name)
+        if element is not None:
+            c = c[:, element]
+        size = 4 if name.startswith("gl_") else self.fragment.outputs()[name].type.element.size
+        if size < 4:                   # a float / vec2 / vec3 output: (x, y, 0, 1) as GL writes it
+            c = vector(np.float32, 4, c, *[np.array([[v]], np.float32) for v in (0, 0, 1)[size - 1:]])
         if n is None:                  # traced: the colour's per-fragment value itself
             return convert(c, np.float32)
         return np.ascontiguousarray(np.broadcast_to(convert(c, np.float32), (n, 4)))

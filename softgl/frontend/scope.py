@@ -20,6 +20,7 @@ class Variable:
     const: object = None
     interpolation: str = "smooth"
     has_initializer: bool = False      # a uniform declared with an initial value
+    location: int | None = None        # layout(location = N) of an in / out
 
 
 @dataclass

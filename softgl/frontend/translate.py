@@ -326,6 +326,8 @@ class Translator:
             if t.dims and t.dims[0] is None and dec.init is None:
                 self.unsupported(f"array '{dec.name}' sized by its later uses (declare its size)", dec)
             var = self.declare_global(dec.name, t, storage, interpolation=interpolation)
+            if "location" in spec.layout:
+                var.location = int(spec.layout["location"])
             if dec.init is not None and storage in ("uniform", "global"):
                 lines, self.lines = self.lines, []
                 saved_depth, self.depth = self.depth, 0

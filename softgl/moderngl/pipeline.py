@@ -75,8 +75,6 @@ def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertic
     fbo = ctx.fbo
     if fbo is None:
         raise Error("no framebuffer is bound: call fbo.use() first")
-    if len(fbo.color_attachments) > 1:
-        raise NotImplementedError("softgl.moderngl: drawing into several colour attachments")
     if ctx.wireframe:
         raise NotImplementedError("softgl.moderngl: wireframe (polygon mode LINE)")
     if tuple(ctx.polygon_offset) != (0.0, 0.0):
@@ -85,19 +83,19 @@ def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertic
     if cull == "all" or ctx.flags & RASTERIZER_DISCARD:
         return
     blend, equation = _blend(ctx)
-    colour = fbo.color_attachments[0] if fbo.color_attachments else None
+    colours = fbo.color_attachments
     depth = fbo.depth_attachment
     target = SGFramebuffer(fbo.width, fbo.height,
-                           color_format=_FORMATS[colour.dtype] if colour is not None else RGBA32F,
+                           color_format=[_FORMATS[c.dtype] for c in colours] or RGBA32F,
                            depth_format=DEPTH_COMPONENT24)
-    if colour is not None:
-        target.color[...] = colour.load()
+    for image, attachment in zip(target.colors, colours):
+        image[...] = attachment.load()
     if depth is not None:
         target.depth[...] = depth.load()
     test = bool(ctx.flags & DEPTH_TEST) and depth is not None
     if ctx.depth_func not in DEPTH_FUNCS:
         raise ValueError(f"depth_func: expected one of {', '.join(DEPTH_FUNCS)}, got {ctx.depth_func!r}")
-    mask = fbo.active_color_mask if colour is not None else (False,) * 4
+    mask = fbo.active_color_mask if colours else (False,) * 4
     attributes = dict(attributes)
     divisors = attributes.pop("divisors")
     sg_draw(target, prog.program, attributes, indices=indices, uniforms=uniform_values(ctx, prog),
@@ -108,7 +106,8 @@ def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertic
             restart_index=restart_index,
             provoking_vertex=ctx.provoking_vertex, front_face=ctx.front_face,
             viewport=fbo.viewport, scissor=fbo.scissor, color_mask=mask)
-    if colour is not None and any(mask):
-        colour.store(target.color)
+    if any(mask):
+        for image, attachment in zip(target.colors, colours):
+            attachment.store(image)
     if test and fbo.depth_mask:
         depth.store(target.depth)

@@ -64,11 +64,45 @@ _BACKENDS = {"numba": (rasterize_numba, interpolate_numba),
              "numpy": (rasterize_reference, interpolate_reference)}
 
 
+def _colour(out, n: int, what: str):
+    if out is None:
+        return None
+    out = np.asarray(out)
+    if out.shape != (n, 4):
+        raise ValueError(f"fragment shader: expected a ({n}, 4) colour array{what}, got shape {out.shape}")
+    if out.dtype.kind != "f":
+        raise TypeError(f"fragment shader: expected a float32 colour array{what}, got dtype {out.dtype}")
+    return np.ascontiguousarray(out, np.float32)
+
+
+def _outputs(program, out, n: int) -> list:
+    """The shader's colours per output location: (n, 4) float32 arrays or None (not written)."""
+    if program.outputs == 1:
+        return [_colour(out, n, "")]
+    if not isinstance(out, (tuple, list)) or len(out) != program.outputs:
+        raise ValueError(f"fragment shader: Program(outputs={program.outputs}) returns a tuple of "
+                         f"{program.outputs} colour arrays, got {type(out).__name__}")
+    return [_colour(c, n, f" at output {i}") for i, c in enumerate(out)]
+
+
+def _frag_depth(f, n: int) -> np.ndarray:
+    """gl_FragDepth as written, (n,) float32 clamped to [0, 1] (§15.2.3, §17.3.4)."""
+    z = getattr(f, "gl_FragDepth", None)
+    if z is None:
+        raise ValueError("fragment shader: Program(writes_depth=True) must set f.gl_FragDepth")
+    z = np.asarray(z, np.float32)
+    if z.size != n:
+        raise ValueError(f"fragment shader: f.gl_FragDepth must be ({n},) or ({n}, 1), got shape {z.shape}")
+    return np.clip(z.reshape(n), 0.0, 1.0)
+
+
 def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, interpolate):
     """Run the fragment shader over ``quads`` in chunks of whole quads.
 
-    Returns colours (4r, 4) float32, window depth z (4r,) float32 and keep (4r,) bool
-    (False where the shader discarded), quad-major like ``quads``.
+    Returns the colours per output (a list of (4r, 4) float32 arrays, None where an
+    output is not written), window depth z (4r,) float32 (gl_FragDepth if the shader
+    writes it) and keep (4r,) bool (False where the shader discarded), quad-major like
+    ``quads``.
 
     A program compiled by softgl.compile (numba backend) shades all records in one fused
     kernel instead; if its shader cannot be traced it falls back here, eagerly. With
@@ -81,7 +115,8 @@ def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, inter
         if prepared is not None:
             result = compiler.run(prepared, tri, quads, vout, orig_tris, clipped.smooth)
             if result is not None:
-                return result
+                color, z, keep = result
+                return [color], z, keep
     parts = []
     for lo in range(0, len(quads), CHUNK_QUADS):
         part = slice(lo, lo + CHUNK_QUADS)
@@ -90,16 +125,29 @@ def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, inter
                             program.discard)
         n = 4 * len(chunk)
         with fragment_stage(n, program.derivatives):
-            out = np.asarray(program.fragment(f, uniforms))
-        if out.shape != (n, 4):
-            raise ValueError(f"fragment shader: expected a ({n}, 4) colour array, got shape {out.shape}")
-        if out.dtype.kind != "f":
-            raise TypeError(f"fragment shader: expected a float32 colour array, got dtype {out.dtype}")
-        parts.append((np.ascontiguousarray(out, np.float32),
-                      np.ascontiguousarray(f.gl_FragCoord[:, 2]), ~f.discarded))
+            out = _outputs(program, program.fragment(f, uniforms), n)
+        z = _frag_depth(f, n) if program.writes_depth else np.ascontiguousarray(f.gl_FragCoord[:, 2])
+        parts.append((out, z, ~f.discarded))
     if len(parts) == 1:
         return parts[0]
-    return tuple(np.concatenate(p) for p in zip(*parts))
+    first = parts[0][0]
+    colours = [None if first[i] is None else np.concatenate([p[0][i] for p in parts])
+               for i in range(len(first))]
+    return colours, np.concatenate([p[1] for p in parts]), np.concatenate([p[2] for p in parts])
+
+
+def _resolve_all(raster, quads, z, colours, keep, fb, test, code, write, out) -> None:
+    """Per-fragment operations into every colour attachment an output writes (§17.4.1).
+    Each attachment's pass starts from the same depth buffer, so the depth test decides
+    alike for all; only the last pass updates ``fb.depth``."""
+    targets = [(c, color, fmt, out.cmask) for c, color, fmt in zip(colours, fb.colors, fb.format_codes)
+               if c is not None]
+    if not targets:                        # no colour written: the depth test and writes only
+        targets = [(np.zeros((len(z), 4), np.float32), fb.color, out.fmt, np.zeros(4, bool))]
+    for i, (src, color, fmt, cmask) in enumerate(targets):
+        depth = fb.depth if i == len(targets) - 1 or not test else fb.depth.copy()
+        raster.resolve(quads, z, src, keep, color, depth, test, code, write,
+                       ColorWrite(out.bstate, out.bcolor, cmask, fmt))
 
 
 def _enabled_distances(written: np.ndarray, enabled) -> np.ndarray:
@@ -198,14 +246,14 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
     if len(tri) == 0:
         return
     test = bool(depth_test)
-    if test and out.bstate[0] == 0 and not program.discard:
+    if test and out.bstate[0] == 0 and not program.discard and not program.writes_depth:
         quads = raster.visible_quads(tri, fb.depth, code, bool(depth_write), fb.depth_code)
         test = False                       # already resolved: each record writes what it won
     else:
         quads = raster.covered_quads(tri, fb.width, fb.height)
     if len(quads) == 0:
         return
-    color, z, keep = _shade(program, tri, quads, vout, clipped, orig_tris, u, interpolate)
+    colours, z, keep = _shade(program, tri, quads, vout, clipped, orig_tris, u, interpolate)
     if test and fb.depth_code:
         z = stored_depth_array(fb.depth_code, z)
-    raster.resolve(quads, z, color, keep, fb.color, fb.depth, test, code, bool(depth_write), out)
+    _resolve_all(raster, quads, z, colours, keep, fb, test, code, bool(depth_write), out)

@@ -18,6 +18,8 @@ from .depth import DEPTH_CODES, DEPTH_COMPONENT24, DEPTH_COMPONENT32F, DEPTH_FOR
 from .state import gl_enum
 
 RGBA8, RGBA16F, RGBA32F = 0x8058, 0x881A, 0x8814
+#: GL's MAX_DRAW_BUFFERS (the minimum maximum, GL 4.6 Table 23.84)
+MAX_DRAW_BUFFERS = 8
 COLOR_FORMATS = {RGBA32F: "rgba32f", RGBA16F: "rgba16f", RGBA8: "rgba8"}
 _FORMAT_CODES = {RGBA32F: FORMAT_RGBA32F, RGBA16F: FORMAT_RGBA16F, RGBA8: FORMAT_RGBA8}
 
@@ -41,33 +43,44 @@ class Framebuffer:
     or "rgba32f", "rgba16f", "rgba8"). ``depth_format``: DEPTH_COMPONENT32F (default) or
     DEPTH_COMPONENT24 ("depth32f", "depth24"; depth.py).
 
+    A sequence of formats makes one colour attachment per format (multiple render targets,
+    GL 4.6 §9.2, §17.4.1), output i of the fragment shader going to attachment i.
+
     Attributes:
-        color: (height, width, 4) float32, RGBA, the values the format stores.
+        color: (height, width, 4) float32, RGBA, the values the format stores (attachment 0).
+        colors: the colour attachments, a list of such arrays (``colors[0] is color``).
         depth: (height, width) float32 window depth in [0, 1].
     """
 
     def __init__(self, width: int, height: int, *, color_format=RGBA32F, depth_format=DEPTH_COMPONENT32F):
         self.width = _size("width", width)
         self.height = _size("height", height)
-        self.color_format = gl_enum("color_format", color_format, COLOR_FORMATS)
-        self.format_code = _FORMAT_CODES[self.color_format]
+        formats = color_format if isinstance(color_format, (tuple, list)) else (color_format,)
+        if not 1 <= len(formats) <= MAX_DRAW_BUFFERS:
+            raise ValueError(f"color_format: expected 1..{MAX_DRAW_BUFFERS} formats, got {len(formats)}")
+        self.color_formats = tuple(gl_enum("color_format", f, COLOR_FORMATS) for f in formats)
+        self.format_codes = tuple(_FORMAT_CODES[f] for f in self.color_formats)
+        self.color_format, self.format_code = self.color_formats[0], self.format_codes[0]
         self.depth_format = gl_enum("depth_format", depth_format, DEPTH_FORMATS)
         self.depth_code = DEPTH_CODES[self.depth_format]
-        self.color = np.zeros((self.height, self.width, 4), np.float32)
+        self.colors = [np.zeros((self.height, self.width, 4), np.float32) for _ in formats]
+        self.color = self.colors[0]
         self.depth = np.ones((self.height, self.width), np.float32)
 
     def clear(self, color=(0.0, 0.0, 0.0, 0.0), depth: float = 1.0) -> None:
-        """Fill the colour buffer with ``color`` (4 floats) and the depth buffer with ``depth``."""
+        """Fill every colour buffer with ``color`` (4 floats) and the depth buffer with ``depth``."""
         c = np.asarray(color, np.float32)
         if c.shape != (4,):
             raise ValueError(f"color: expected 4 floats (RGBA), got shape {c.shape}")
         if not 0.0 <= float(depth) <= 1.0:
             raise ValueError(f"depth: expected a value in [0, 1], got {depth}")
-        if self.format_code != FORMAT_RGBA32F:     # the cleared value as the format stores it
-            c = write_array(np.zeros(7, np.int64), np.zeros(4, np.float32), np.ones(4, bool),
-                            self.format_code, c[None], c[None])[0]
-        self.color[0] = c                  # one row, then whole rows: fast wide copies
-        self.color[1:] = self.color[0]
+        for image, code in zip(self.colors, self.format_codes):
+            stored = c
+            if code != FORMAT_RGBA32F:     # the cleared value as the format stores it
+                stored = write_array(np.zeros(7, np.int64), np.zeros(4, np.float32), np.ones(4, bool),
+                                     code, c[None], c[None])[0]
+            image[0] = stored              # one row, then whole rows: fast wide copies
+            image[1:] = image[0]
         self.depth.fill(stored_depth_array(self.depth_code, np.float32([depth]))[0])
 
     def save(self, path) -> None:

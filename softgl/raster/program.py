@@ -13,9 +13,12 @@ knows statically that a shader contains ``discard``, which turns off early depth
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from ..glsl.derivatives import check_precision
+from .framebuffer import MAX_DRAW_BUFFERS
 
 
 class _WindowLinear:
@@ -31,6 +34,12 @@ class _WindowLinear:
 
     def __init__(self, f, names):
         self._f, self._names = f, names
+
+    def __setattr__(self, name, value):
+        if name.startswith("_"):
+            object.__setattr__(self, name, value)
+        else:                                  # f.gl_FragDepth = ...
+            setattr(self._f, name, value)
 
     def __getattr__(self, name):
         value = getattr(self._f, name)
@@ -69,6 +78,12 @@ class Program:
             only, and not for shaders that ``discard``. A new shader compiles in 2-10 s
             (each new sampler state adds about 5 s, once per machine); kernels are cached
             on disk, so later processes load them in milliseconds.
+        outputs: how many colour outputs ``fs`` has (GL 4.6 §17.4.1, multiple render
+            targets): with more than one it returns a tuple, entry i (a (k, 4) array, or
+            None where the shader writes nothing) going to colour attachment i.
+        writes_depth: True if ``fs`` sets ``f.gl_FragDepth`` ((k,) or (k, 1)), the depth
+            tested and stored instead of the interpolated one (§15.2.3); as a GLSL
+            compiler knows statically, this turns early depth testing off.
         derivatives: what plain ``dFdx``, ``dFdy`` and ``fwidth`` compute in ``fs`` (GLSL
             4.60 §8.14.1 leaves the choice to the implementation): "fine" (default, per
             row and column of the quad, as Mesa llvmpipe does) or "coarse" (one value per
@@ -81,7 +96,8 @@ class Program:
     """
 
     def __init__(self, vertex, fragment, *, flat=(), noperspective=(), discard: bool = False,
-                 compile="auto", derivatives: str = "fine"):
+                 compile="auto", derivatives: str = "fine", outputs: int = 1,
+                 writes_depth: bool = False):
         for name, fn in (("vertex", vertex), ("fragment", fragment)):
             if not callable(fn):
                 raise TypeError(f"{name}: expected a callable shader, got {type(fn).__name__}")
@@ -99,7 +115,12 @@ class Program:
             raise ValueError(f"compile: expected True, False or 'auto', got {compile!r}")
         self.compile = compile
         self.derivatives = check_precision("derivatives", derivatives)
+        if isinstance(outputs, bool) or not isinstance(outputs, int) or not 1 <= outputs <= MAX_DRAW_BUFFERS:
+            raise ValueError(f"outputs: expected an int 1..{MAX_DRAW_BUFFERS}, got {outputs!r}")
+        self.outputs = outputs
+        self.writes_depth = bool(writes_depth)
         self._compiler = None
+        self._warned = False
 
     @classmethod
     def from_glsl(cls, vertex: str, fragment: str, *, compile="auto") -> "Program":
@@ -108,9 +129,28 @@ class Program:
         return glsl_program(vertex, fragment, compile=compile)
 
     @property
+    def eager_only(self) -> str | None:
+        """What of this program the fused compiler cannot express (None: nothing)."""
+        if self.outputs > 1:
+            return f"{self.outputs} colour outputs (multiple render targets)"
+        if self.writes_depth:
+            return "gl_FragDepth"
+        return None
+
+    @property
     def compiler(self):
-        """The FragmentCompiler of ``fragment`` (None with compile=False or discard=True)."""
+        """The FragmentCompiler of ``fragment`` (None with compile=False or discard=True,
+        or, with one CompileFallbackWarning naming it, for what only runs eagerly)."""
         if self.compile is False or (self.discard and self.compile == "auto"):
+            return None
+        if self.eager_only is not None:
+            from ..compile import CompileFallbackWarning
+            if self.compile is True:
+                raise ValueError(f"compile=True: softgl.compile cannot compile {self.eager_only}")
+            if not self._warned:
+                self._warned = True
+                warnings.warn(f"softgl.compile: fragment shader {getattr(self.fragment, '__qualname__', '?')!r} "
+                              f"runs eagerly: {self.eager_only}", CompileFallbackWarning, stacklevel=4)
             return None
         if self._compiler is None:
             from ..compile import FragmentCompiler

@@ -195,3 +195,59 @@ def interpolation_qualifiers(mgl, ctx, seed):
         vao.render(mgl.TRIANGLES)
         out += fbo.read(components=4, dtype="f4")
     return out
+
+
+MRT_FS = """#version 330
+flat in vec4 v_color;
+layout(location = 1) out vec4 second;
+layout(location = 0) out vec4 first;
+out vec2 third;
+void main() {
+    first = v_color;
+    second = vec4(1.0) - v_color.wzyx;
+    third = v_color.xy * 0.5;
+    gl_FragDepth = v_color.z;
+}
+"""
+FRAG_DATA_FS = """#version 120
+uniform vec4 tint;
+void main() {
+    gl_FragData[0] = tint;
+    gl_FragData[1] = tint.abgr;
+    gl_FragDepth = 1.0 - tint.x * gl_FragCoord.x / 64.0;
+}
+"""
+
+
+def multiple_targets(mgl, ctx, seed):
+    """Three colour attachments of their own formats (f1, f4, f2) written through
+    layout(location) outputs (one implicit, a vec2), depth from gl_FragDepth; then a
+    GLSL 1.20 gl_FragData shader into the first two (a framebuffer of those alone: an
+    attachment no output writes gets undefined values in GL). Colour and depth bytes."""
+    rng = np.random.default_rng(seed)
+    n = 3 * 10
+    pos = np.concatenate([rng.uniform(-1.2, 1.2, (n, 2)), rng.uniform(-0.9, 0.9, (n, 1)),
+                          np.ones((n, 1))], 1)
+    color = rng.integers(0, 256, (n, 4)) / 255.0
+    data = np.concatenate([pos, color], 1).astype(np.float32)
+    size = (40, 32)
+    targets = [ctx.texture(size, 4), ctx.texture(size, 4, dtype="f4"), ctx.texture(size, 4, dtype="f2")]
+    depth = ctx.depth_renderbuffer(size)
+    fbo = ctx.framebuffer(color_attachments=targets, depth_attachment=depth)
+    fbo.use()
+    fbo.clear(0.25, 0.5, 0.75, 1.0, depth=1.0)
+    ctx.enable_only(mgl.DEPTH_TEST)
+    prog = ctx.program(vertex_shader=FLAT_VS, fragment_shader=MRT_FS)
+    vao = ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "4f 4f", "in_pos", "in_color")])
+    vao.render(mgl.TRIANGLES)
+    old = ctx.program(vertex_shader="#version 120\nattribute vec4 in_pos;\n"
+                                    "void main() { gl_Position = in_pos * vec4(0.5, 0.5, 1.0, 1.0); }",
+                      fragment_shader=FRAG_DATA_FS)
+    old["tint"].value = tuple(rng.random(4))
+    vao2 = ctx.vertex_array(old, [(ctx.buffer(data[:, :4].tobytes()), "4f", "in_pos")])
+    ctx.framebuffer(color_attachments=targets[:2], depth_attachment=depth).use()
+    vao2.render(mgl.TRIANGLES, vertices=9)
+    ctx.enable_only(mgl.NOTHING)
+    return b"".join([fbo.read(components=4, attachment=0), fbo.read(components=4, attachment=1, dtype="f4"),
+                     fbo.read(components=4, attachment=2, dtype="f2"),
+                     fbo.read(components=1, attachment=-1, dtype="f4")])

@@ -86,3 +86,29 @@ def test_interpolation_qualifiers_match_llvmpipe(gl, seed):
     assert d.max() <= 2e-3 and np.quantile(d, 0.99) <= 2e-4
     np.testing.assert_array_equal(a[2], b[2])
     assert np.abs(b[0] - b[1])[covered[0]].max() > 0.05
+
+
+def _targets(data: bytes):
+    n, out, o = 40 * 32, [], 0
+    for dtype, k in ((np.uint8, 4), (np.float32, 4), (np.float16, 4), (np.float32, 1)):
+        size = n * k * np.dtype(dtype).itemsize
+        out.append(np.frombuffer(data[o:o + size], dtype).reshape(32, 40, k).astype(np.float64))
+        o += size
+    return out
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_multiple_render_targets_and_frag_depth_match_llvmpipe(gl, seed):
+    """Three attachments of their own formats through layout(location) outputs and
+    gl_FragData, with gl_FragDepth into a 24-bit depth buffer: the pixels both cover
+    (>= 99.5 % of them; the rest are coverage ties of random slivers) are identical,
+    depth included, but for RGBA16F: llvmpipe converts to float16 toward zero, softgl to
+    nearest (GL allows both, §2.3.4.2), so within one float16 ulp there. A vec2 output's
+    z and w are undefined in GL: only x, y compared."""
+    expected, got = _run(gl, scripts.multiple_targets, seed)
+    a, b = _targets(expected), _targets(got)
+    same = (a[0] == b[0]).all(-1)
+    assert same.mean() >= 0.995
+    for k in (0, 1, 3):
+        np.testing.assert_array_equal(a[k][same], b[k][same], err_msg=f"attachment {k}")
+    np.testing.assert_allclose(b[2][same][:, :2], a[2][same][:, :2], rtol=2.0 ** -10, atol=2.0 ** -24)

@@ -79,8 +79,6 @@ def test_fixed_function_outside_the_subset(ctx, setup, feature):
     (lambda ctx: ctx.texture((2, 2), 4, dtype="i4"), "'i4'"),
     (lambda ctx: ctx.compute_shader("void main() {}"), "compute"),
     (lambda ctx: ctx.program(vertex_shader=scripts.MESH_VS, geometry_shader="x"), "geometry_shader"),
-    (lambda ctx: ctx.framebuffer([ctx.texture((2, 2), 4), ctx.texture((2, 2), 4)]).use()
-     or _triangle(ctx)[1].render(), "several colour attachments"),
 ])
 def test_objects_outside_the_subset(ctx, call, feature):
     with pytest.raises(NotImplementedError, match=feature):

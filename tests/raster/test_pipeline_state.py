@@ -4,6 +4,8 @@ both backends, and bad state named in the error.
 
 The same state is checked against llvmpipe in tests/moderngl/test_pipeline_state.py.
 """
+import contextlib
+
 import numba
 import numpy as np
 import pytest
@@ -251,3 +253,32 @@ def test_noperspective_is_linear_in_window_space(backend, compile):
     centre = np.stack([xs + 0.5, ys + 0.5], 1)
     np.testing.assert_allclose(fb.color[ys, xs, :2], centre, atol=2e-4 * W)
     assert np.abs(fb.color[ys, xs, 2:] - centre).max() > 1.0          # smooth is not linear
+
+
+def test_multiple_targets_and_frag_depth_on_both_backends(backend):
+    """Program(outputs=2, writes_depth=True): output i goes to attachment i in its own
+    format, None leaves an attachment unwritten, gl_FragDepth (clamped to [0, 1]) is what
+    the depth test sees; the compiled path falls back with a warning naming the feature."""
+    tri = np.array([[-1, -1, 0, 1], [3, -1, 0, 1], [-1, 3, 0, 1]], np.float32)
+
+    def fs(f, u):
+        f.gl_FragDepth = f.gl_FragCoord[:, 0] / 4.0 - 0.25        # -0.125 .. 0.625
+        c = np.repeat(f.gl_FragCoord[:, :1], 4, axis=1) / 8
+        return (c, None, 1.0 - c)
+    prog = sg.Program(vertex=lambda v, u: {"gl_Position": v.a_pos}, fragment=fs, outputs=3,
+                      writes_depth=True)
+    fb = sg.Framebuffer(4, 2, color_format=(sg.RGBA8, sg.RGBA32F, sg.RGBA16F))
+    fb.clear((0.5, 0.5, 0.5, 0.5), depth=0.3)
+    from softgl.compile import CompileFallbackWarning
+    with sg.use_backend(backend), pytest.warns(CompileFallbackWarning, match="3 colour outputs") \
+            if backend == "numba" else contextlib.nullcontext():
+        sg.draw(fb, prog, {"a_pos": tri}, depth_func="less")
+    passed = np.array([True, True, False, False])                  # depth 0, 0.125 < 0.3
+    x = np.arange(4) + 0.5
+    np.testing.assert_array_equal(fb.colors[0][0, :, 0], np.where(passed, np.rint(x / 8 * 255), 128).astype(np.float32) / 255)
+    assert (fb.colors[1] == 0.5).all()
+    np.testing.assert_array_equal(fb.colors[2][0, :, 0], np.where(passed, np.float16(1 - x / 8), 0.5).astype(np.float32))
+    np.testing.assert_array_equal(fb.depth[0], np.float32([0.0, 0.125, 0.3, 0.3]))
+    with pytest.raises(ValueError, match="tuple of 3"):
+        sg.draw(fb, sg.Program(vertex=prog.vertex, fragment=lambda f, u: f.gl_FragCoord, outputs=3,
+                               compile=False), {"a_pos": tri}, depth_test=False)
