@@ -49,6 +49,7 @@ VERTEX = {
 
 FRAGMENT = {
     "gl_FragCoord": (VEC4, "in"), "gl_FrontFacing": (BOOL, "in"), "gl_PointCoord": (VEC2, "in"),
+    "gl_PrimitiveID": (INT, "in"),
     "gl_FragColor": (VEC4, "out"), "gl_FragData": (VEC4.array_of(8), "out"),
     "gl_FragDepth": (FLOAT, "out"),
     "gl_Color": (VEC4, "in"), "gl_SecondaryColor": (VEC4, "in"),

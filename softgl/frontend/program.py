@@ -411,6 +411,8 @@ class GLSLProgram:
             setattr(G, name, convert(value, t.dtype))
         G.gl_FragCoord = f.gl_FragCoord if traced else np.asarray(f.gl_FragCoord, np.float32)
         G.gl_FrontFacing = f.gl_FrontFacing[..., None] if traced else np.asarray(f.gl_FrontFacing).reshape(n, 1)
+        if "gl_PrimitiveID" in st.builtins_used:
+            G.gl_PrimitiveID = f.gl_PrimitiveID if traced else np.asarray(f.gl_PrimitiveID, np.int32).reshape(n, 1)
         with np.errstate(all="ignore"):
             st.init(G)
             st.run(G)

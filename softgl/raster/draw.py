@@ -96,7 +96,7 @@ def _frag_depth(f, n: int) -> np.ndarray:
     return np.clip(z.reshape(n), 0.0, 1.0)
 
 
-def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, interpolate):
+def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, interpolate, primitives):
     """Run the fragment shader over ``quads`` in chunks of whole quads.
 
     Returns the colours per output (a list of (4r, 4) float32 arrays, None where an
@@ -122,7 +122,7 @@ def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, inter
         part = slice(lo, lo + CHUNK_QUADS)
         chunk = Quads(quads.qx[part], quads.qy[part], quads.tri[part], quads.mask[part])
         f = build_fragments(tri, chunk, vout, orig_tris, clipped.smooth, interpolate,
-                            program.discard)
+                            program.discard, primitives)
         n = 4 * len(chunk)
         with fragment_stage(n, program.derivatives):
             out = _outputs(program, program.fragment(f, uniforms), n)
@@ -253,7 +253,7 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         quads = raster.covered_quads(tri, fb.width, fb.height)
     if len(quads) == 0:
         return
-    colours, z, keep = _shade(program, tri, quads, vout, clipped, orig_tris, u, interpolate)
+    colours, z, keep = _shade(program, tri, quads, vout, clipped, orig_tris, u, interpolate, len(one))
     if test and fb.depth_code:
         z = stored_depth_array(fb.depth_code, z)
     _resolve_all(raster, quads, z, colours, keep, fb, test, code, bool(depth_write), out)

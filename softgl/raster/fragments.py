@@ -13,7 +13,8 @@ Per fragment at pixel centre (x + 0.5, y + 0.5), with window-space barycentrics 
   space (§14.6.1 eq. 14.10, the value the depth test uses) and 1 / w = sum_i b_i / w_i;
 - smooth varyings, perspective-correct (eq. 14.9): sum_i b_i f_i / w_i / (sum_i b_i / w_i);
 - ``flat`` varyings: the provoking (last) vertex of the source triangle (§13.6);
-- ``gl_FrontFacing`` (k,) bool from the sign of the window-space area (§14.6.1).
+- ``gl_FrontFacing`` (k,) bool from the sign of the window-space area (§14.6.1);
+- ``gl_PrimitiveID`` (k,) int32, the source primitive's number within its instance.
 
 Interpolation is written once: the numpy reference ``interpolate_reference`` and its
 scalar numba twins ``triangle_weights`` / ``fragment_weights`` / ``interpolated``, the
@@ -134,12 +135,14 @@ def interpolate_numba(tri: Triangles, quads: Quads, smooth: np.ndarray):
 
 class Fragments:
     """What a fragment shader sees as ``f``: varyings as attributes, gl_FragCoord,
-    gl_FrontFacing, and ``discard(mask)``."""
+    gl_FrontFacing, gl_PrimitiveID, and ``discard(mask)``."""
 
-    def __init__(self, k: int, varyings: dict, frag_coord, front_facing, may_discard: bool):
+    def __init__(self, k: int, varyings: dict, frag_coord, front_facing, may_discard: bool,
+                 primitive_id=None):
         self.__dict__.update(varyings)
         self.gl_FragCoord = frag_coord
         self.gl_FrontFacing = front_facing
+        self.gl_PrimitiveID = primitive_id
         self._k = k
         self._may_discard = may_discard
         self.discarded = np.zeros(k, bool)
@@ -157,15 +160,19 @@ class Fragments:
 
 
 def build_fragments(tri: Triangles, quads: Quads, vout, orig_tris: np.ndarray, smooth: np.ndarray,
-                    interpolate, may_discard: bool) -> Fragments:
-    """The fragment-shader input for ``quads``: 4 * len(quads) quad-major fragments."""
+                    interpolate, may_discard: bool, primitives: int = 0) -> Fragments:
+    """The fragment-shader input for ``quads``: 4 * len(quads) quad-major fragments.
+    ``primitives``: the primitives of one instance; gl_PrimitiveID (k,) int32 counts them
+    from 0 in each instance (GL 4.6 §11.1.3.9, §15.2.2)."""
     frag_coord, values, facing = interpolate(tri, quads, smooth)
     k = len(frag_coord)
+    prim = tri.prim[np.repeat(quads.tri, 4)]
+    primitive_id = (prim % max(primitives, 1)).astype(np.int32)
     varyings = {v.name: values[:, v.start:v.start + int(np.prod(v.shape, dtype=int))]
                 .reshape((k,) + v.shape) for v in vout.smooth_layout}
     if vout.flat_layout:
-        provoking = orig_tris[tri.prim[np.repeat(quads.tri, 4)], 2]
+        provoking = orig_tris[prim, 2]
         flat = vout.flat[provoking]
         varyings.update({v.name: flat[:, v.start:v.start + int(np.prod(v.shape, dtype=int))]
                          .reshape((k,) + v.shape) for v in vout.flat_layout})
-    return Fragments(k, varyings, frag_coord, facing, may_discard)
+    return Fragments(k, varyings, frag_coord, facing, may_discard, primitive_id)

@@ -251,3 +251,26 @@ def multiple_targets(mgl, ctx, seed):
     return b"".join([fbo.read(components=4, attachment=0), fbo.read(components=4, attachment=1, dtype="f4"),
                      fbo.read(components=4, attachment=2, dtype="f2"),
                      fbo.read(components=1, attachment=-1, dtype="f4")])
+
+
+PRIMITIVE_FS = """#version 330
+out vec4 color;
+void main() { color = vec4(float(gl_PrimitiveID) / 16.0, float(gl_PrimitiveID % 3) / 2.0, 0.0, 1.0); }
+"""
+
+
+def primitive_ids(mgl, ctx):
+    """gl_PrimitiveID over an indexed triangle strip (one instance, no restart: there
+    llvmpipe's counting was not matched, see the test)."""
+    prog = ctx.program(vertex_shader=INSTANCED_VS, fragment_shader=PRIMITIVE_FS)
+    rng = np.random.default_rng(4)
+    pos = rng.uniform(-2, 2, (14, 2)).astype(np.float32)
+    idx = np.arange(14, dtype=np.uint16)[::-1].copy()
+    vao = ctx.vertex_array(prog, [(ctx.buffer(pos.tobytes()), "2f", "in_pos"),
+                                  (ctx.buffer(np.zeros(2, np.float32).tobytes()), "2f/i", "in_offset")],
+                           ctx.buffer(idx.tobytes()), 2)
+    fbo = ctx.framebuffer(color_attachments=[ctx.texture((48, 40), 4)])
+    fbo.use()
+    fbo.clear(0.0, 0.0, 1.0, 1.0)
+    vao.render(mgl.TRIANGLE_STRIP)
+    return fbo.read(components=4)

@@ -112,3 +112,13 @@ def test_multiple_render_targets_and_frag_depth_match_llvmpipe(gl, seed):
     for k in (0, 1, 3):
         np.testing.assert_array_equal(a[k][same], b[k][same], err_msg=f"attachment {k}")
     np.testing.assert_allclose(b[2][same][:, :2], a[2][same][:, :2], rtol=2.0 ** -10, atol=2.0 ** -24)
+
+
+def test_primitive_id_matches_llvmpipe(gl):
+    """gl_PrimitiveID in the fragment stage, exact. Only without primitive restart and
+    instancing: softgl counts each instance's primitives from 0, restarts not counted;
+    llvmpipe's IDs there follow another count, not reproduced."""
+    expected, got = _run(gl, scripts.primitive_ids)
+    a, b = (np.frombuffer(x, np.uint8).reshape(40, 48, 4) for x in (expected, got))
+    assert len(np.unique(a[..., 0])) > 5
+    np.testing.assert_array_equal(a, b)
