@@ -248,7 +248,8 @@ class GLSLProgram:
         if "gl_FragColor" in st.builtins_used:
             return [("gl_FragColor", None)]
         if "gl_FragData" in st.builtins_used:
-            used = re.findall(r"gl_FragData\s*\[\s*([^\]]*?)\s*\]", source)
+            text = source if isinstance(source, str) else "\n".join(source)
+            used = re.findall(r"gl_FragData\s*\[\s*([^\]]*?)\s*\]", text)
             count = max(int(i) for i in used) + 1 if all(i.isdigit() for i in used) else 8
             return [("gl_FragData", i) for i in range(count)]
         slots: dict[int, tuple] = {}
@@ -366,6 +367,8 @@ class GLSLProgram:
             t = next(t for s, t, _ in self.varyings.values() if s == src)
             out[src] = np.zeros((n,) + t.value_shape, np.float32)
         out["gl_ClipDistance"] = self._clip_distances(G, n, u)
+        if "gl_PointSize" in st.builtins_used:
+            out["gl_PointSize"] = np.broadcast_to(np.asarray(G.gl_PointSize, np.float64).reshape(-1, 1), (n, 1))
         return out
 
     def _clip_distances(self, G, n, u) -> np.ndarray:
@@ -411,6 +414,10 @@ class GLSLProgram:
             setattr(G, name, convert(value, t.dtype))
         G.gl_FragCoord = f.gl_FragCoord if traced else np.asarray(f.gl_FragCoord, np.float32)
         G.gl_FrontFacing = f.gl_FrontFacing[..., None] if traced else np.asarray(f.gl_FrontFacing).reshape(n, 1)
+        if "gl_PointCoord" in st.builtins_used:      # drawing points; (0, 0) otherwise
+            pc = getattr(f, "gl_PointCoord", None)
+            G.gl_PointCoord = (np.zeros((1, 2), np.float32) if pc is None else
+                               pc if traced else np.asarray(pc, np.float32).reshape(n, 2))
         if "gl_PrimitiveID" in st.builtins_used:
             G.gl_PrimitiveID = f.gl_PrimitiveID if traced else np.asarray(f.gl_PrimitiveID, np.int32).reshape(n, 1)
         with np.errstate(all="ignore"):

@@ -17,7 +17,7 @@ from ..raster import draw as sg_draw
 from .errors import Error
 from .textures import Texture, TextureCube
 
-BLEND, DEPTH_TEST, CULL_FACE, RASTERIZER_DISCARD = 1, 2, 4, 8
+BLEND, DEPTH_TEST, CULL_FACE, RASTERIZER_DISCARD, PROGRAM_POINT_SIZE = 1, 2, 4, 8, 16
 FUNC_ADD = 0x8006
 DEPTH_FUNCS = {"<": "less", "<=": "lequal", ">": "greater", ">=": "gequal", "==": "equal",
                "!=": "notequal", "0": "never", "1": "always"}
@@ -105,7 +105,8 @@ def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertic
             mode=mode, instances=instances, divisors=divisors, vertices=vertices,
             restart_index=restart_index,
             provoking_vertex=ctx.provoking_vertex, front_face=ctx.front_face,
-            viewport=fbo.viewport, scissor=fbo.scissor, color_mask=mask)
+            viewport=fbo.viewport, scissor=fbo.scissor, color_mask=mask, point_size=ctx.point_size,
+            program_point_size=bool(ctx.flags & PROGRAM_POINT_SIZE))
     if any(mask):
         for image, attachment in zip(target.colors, colours):
             attachment.store(image)

@@ -29,7 +29,7 @@ _INDEX = {1: np.uint8, 2: np.uint16, 4: np.uint32}
 _CURRENT = {"float": np.float32, "double": np.float64, "int": np.int32, "uint": np.uint32, "bool": np.int32}
 
 
-_TRIANGLE_MODES = (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN)
+_MODES = (POINTS, TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN)
 
 
 class VertexArray:
@@ -99,9 +99,9 @@ class VertexArray:
     def render(self, mode=None, vertices=-1, first=0, instances=-1) -> None:
         """glDrawArraysInstanced / glDrawElementsInstanced into ctx.fbo."""
         mode = self.mode if mode is None else mode
-        if mode not in _TRIANGLE_MODES:
+        if mode not in _MODES:
             raise NotImplementedError(f"softgl.moderngl: primitive mode {MODE_NAMES.get(mode, hex(mode))} "
-                                      f"(softgl rasterizes TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN)")
+                                      f"(softgl rasterizes POINTS, TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN)")
         instances = self.instances if instances < 0 else instances
         ids = self._ids(vertices, first)
         if self.program.is_transform:
@@ -112,7 +112,7 @@ class VertexArray:
         if self.index_buffer is None:
             restart = None
         used = ids if restart is None else ids[ids != restart]
-        if len(used) < 3 or instances == 0:
+        if len(used) < (1 if mode == POINTS else 3) or instances == 0:
             return
         arrays, nv = self._fetch(instances, int(used.max()) + 1)
         if used.max() >= nv:

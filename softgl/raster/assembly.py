@@ -96,6 +96,14 @@ def assemble(indices, n: int, mode=TRIANGLES, provoking_vertex=None, restart_ind
                           + [np.zeros((0, 3), np.int64)])
 
 
+def point_sequence(indices, n: int, restart_index=None) -> np.ndarray:
+    """The vertices (p,) int64 of POINTS (§10.1.1): ``indices`` (1-D, restarts dropped) or 0..n-1."""
+    if indices is None:
+        return np.arange(n, dtype=np.int64)
+    seq = _element_indices(np.asarray(indices).reshape(-1), n, restart_index)
+    return seq if restart_index is None else seq[seq != restart_index]
+
+
 def check_cull_face(cull_face) -> None:
     if not (cull_face is None or (isinstance(cull_face, str) and cull_face in CULL_FACES)):
         raise ValueError(f"cull_face: expected None, 'back' or 'front', got {cull_face!r}")

@@ -35,6 +35,7 @@ frame, so the quad records between the stages cost little.
 """
 from __future__ import annotations
 
+from dataclasses import replace
 from types import SimpleNamespace
 
 import numba
@@ -43,16 +44,17 @@ import numpy as np
 from ..glsl.derivatives import fragment_stage
 from ..numba_config import current_backend
 from . import rasterize_numba, rasterize_reference
-from .assembly import assemble, check_cull_face
+from .assembly import assemble, check_cull_face, point_sequence
 from .blend import ColorWrite
 from .clip import clip_triangles
 from .depth import depth_func_code, stored_depth_array
 from .fragments import Quads, build_fragments, interpolate_numba, interpolate_reference
 from .framebuffer import MAX_SIZE, Framebuffer
 from .program import Program
+from .points import expand_points, point_sizes
 from .setup import Window, setup_triangles
-from .state import (CCW, CW, FRONT_FACES, FUNC_ADD, LAST_VERTEX_CONVENTION, TRIANGLES,
-                    blend_state, gl_enum, rectangle)
+from .state import (CCW, CW, FRONT_FACES, FUNC_ADD, LAST_VERTEX_CONVENTION, MODES, POINTS,
+                    TRIANGLES, blend_state, gl_enum, rectangle)
 from .state import color_mask as color_mask_of
 from .state import depth_range as depth_range_of
 from .vertex_stage import run_vertex_stage
@@ -96,7 +98,7 @@ def _frag_depth(f, n: int) -> np.ndarray:
     return np.clip(z.reshape(n), 0.0, 1.0)
 
 
-def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, interpolate, primitives):
+def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, interpolate, primitive_ids):
     """Run the fragment shader over ``quads`` in chunks of whole quads.
 
     Returns the colours per output (a list of (4r, 4) float32 arrays, None where an
@@ -122,7 +124,7 @@ def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, inter
         part = slice(lo, lo + CHUNK_QUADS)
         chunk = Quads(quads.qx[part], quads.qy[part], quads.tri[part], quads.mask[part])
         f = build_fragments(tri, chunk, vout, orig_tris, clipped.smooth, interpolate,
-                            program.discard, primitives)
+                            program.discard, primitive_ids)
         n = 4 * len(chunk)
         with fragment_stage(n, program.derivatives):
             out = _outputs(program, program.fragment(f, uniforms), n)
@@ -159,13 +161,17 @@ def _enabled_distances(written: np.ndarray, enabled) -> np.ndarray:
     return written[:, [i for i in enabled if i < written.shape[1]]]
 
 
-def _window(fb: Framebuffer, viewport, depth_range, scissor, front_face) -> Window:
-    """The draw's viewport, depth range, pixel rectangle (viewport cut by the framebuffer
-    and the scissor box) and front face."""
+def _window(fb: Framebuffer, viewport, depth_range, scissor, front_face, points: bool) -> Window:
+    """The draw's viewport, depth range, pixel rectangle (the framebuffer cut by the
+    scissor box and, but for points, the viewport) and front face. Clipping keeps a
+    triangle's fragments inside the viewport; a point is clipped by its centre alone, so
+    its square may cover pixels beyond it (§13.7, §14.4)."""
     vx, vy, vw, vh = (0, 0, fb.width, fb.height) if viewport is None else rectangle("viewport", viewport)
     if max(abs(vx), abs(vy), vw, vh) > MAX_SIZE:
         raise ValueError(f"viewport: expected |x|, |y|, width, height <= {MAX_SIZE}, got {viewport!r}")
-    x0, y0, x1, y1 = max(vx, 0), max(vy, 0), min(vx + vw, fb.width) - 1, min(vy + vh, fb.height) - 1
+    x0, y0, x1, y1 = 0, 0, fb.width - 1, fb.height - 1
+    if not points:
+        x0, y0, x1, y1 = max(vx, 0), max(vy, 0), min(vx + vw - 1, x1), min(vy + vh - 1, y1)
     if scissor is not None:
         sx, sy, sw, sh = rectangle("scissor", scissor)
         x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw - 1), min(y1, sy + sh - 1)
@@ -179,7 +185,7 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
          vertices=None, restart_index=None, provoking_vertex=LAST_VERTEX_CONVENTION,
          front_face=CCW, viewport=None, depth_range=(0.0, 1.0), scissor=None,
          color_mask=(True, True, True, True), blend_equation=FUNC_ADD,
-         blend_color=(0.0, 0.0, 0.0, 0.0)) -> None:
+         blend_color=(0.0, 0.0, 0.0, 0.0), point_size=1.0, program_point_size: bool = False) -> None:
     """Draw triangles into ``fb`` (see API.md; GL's names for every state).
 
     Args:
@@ -200,7 +206,7 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
             src_alpha, dst_alpha) factors (§17.3.6, Table 17.2).
         clip_distances: the enabled user clip planes i (GL_CLIP_DISTANCEi, §13.7.1): a point
             is drawn where every enabled ``gl_ClipDistance[i]`` the vertex shader writes is >= 0.
-        mode: TRIANGLES (default), TRIANGLE_STRIP or TRIANGLE_FAN (§10.1).
+        mode: TRIANGLES (default), TRIANGLE_STRIP, TRIANGLE_FAN or POINTS (§10.1; points.py).
         instances: glDrawArraysInstanced's instance count; the vertex shader sees
             ``v.gl_InstanceID`` and ``v.gl_VertexID`` (n * instances,) int32.
         divisors: attribute name -> glVertexAttribDivisor (>= 1): the attribute is per
@@ -219,6 +225,9 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         blend_equation: FUNC_ADD (default), FUNC_SUBTRACT, FUNC_REVERSE_SUBTRACT, MIN, MAX,
             or an (rgb, alpha) pair (glBlendEquationSeparate).
         blend_color: glBlendColor (the CONSTANT_* factors).
+        point_size: glPointSize, the size of POINTS (§14.4).
+        program_point_size: GL_PROGRAM_POINT_SIZE: the vertex shader's ``gl_PointSize``
+            output sizes the points instead; the fragment shader reads ``f.gl_PointCoord``.
     """
     if not isinstance(fb, Framebuffer):
         raise TypeError(f"fb: expected a Framebuffer, got {type(fb).__name__}")
@@ -230,16 +239,27 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
     code = depth_func_code(depth_func)
     bstate, bcolor = blend_state(blend, blend_equation, blend_color)
     out = ColorWrite(bstate, bcolor, color_mask_of(color_mask), fb.format_code)
-    window = _window(fb, viewport, depth_range, scissor, front_face)
+    points = gl_enum("mode", mode, MODES) == POINTS
+    window = _window(fb, viewport, depth_range, scissor, front_face, points)
     raster, interpolate = _BACKENDS[current_backend()]
     u = SimpleNamespace(**(uniforms or {}))
 
     vout, n = run_vertex_stage(program, attributes, u, instances, divisors, vertices)
-    one = assemble(indices, n, mode, provoking_vertex, restart_index)
-    orig_tris = (one if vout.n == n else
-                 (one[None] + n * np.arange(vout.n // max(n, 1))[:, None, None]).reshape(-1, 3))
-    clipped = clip_triangles(vout.position, vout.smooth, orig_tris,
-                             _enabled_distances(vout.clip_distance, clip_distances))
+    copies = n * np.arange(vout.n // max(n, 1))           # each instance's first vertex
+    distances = _enabled_distances(vout.clip_distance, clip_distances)
+    if points:
+        one = point_sequence(indices, n, restart_index)
+        sizes = point_sizes(vout, point_size, program_point_size)
+        vout, orig_tris, drawn = expand_points(vout, (one[None] + copies[:, None]).reshape(-1), sizes,
+                                               window.viewport, distances)
+        primitive_ids = (drawn % max(len(one), 1)).astype(np.int32)
+        distances = vout.clip_distance
+        window, cull_face = replace(window, clockwise=False), None     # points face the front
+    else:
+        one = assemble(indices, n, mode, provoking_vertex, restart_index)
+        orig_tris = one if len(copies) == 1 else (one[None] + copies[:, None, None]).reshape(-1, 3)
+        primitive_ids = (np.arange(len(orig_tris)) % max(len(one), 1)).astype(np.int32)
+    clipped = clip_triangles(vout.position, vout.smooth, orig_tris, distances)
     if window.rect[0] > window.rect[2] or window.rect[1] > window.rect[3]:
         return                             # nothing of the viewport (or scissor box) is on fb
     tri = setup_triangles(clipped.position, clipped.tris, clipped.prim, window, cull_face)
@@ -253,7 +273,7 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         quads = raster.covered_quads(tri, fb.width, fb.height)
     if len(quads) == 0:
         return
-    colours, z, keep = _shade(program, tri, quads, vout, clipped, orig_tris, u, interpolate, len(one))
+    colours, z, keep = _shade(program, tri, quads, vout, clipped, orig_tris, u, interpolate, primitive_ids)
     if test and fb.depth_code:
         z = stored_depth_array(fb.depth_code, z)
     _resolve_all(raster, quads, z, colours, keep, fb, test, code, bool(depth_write), out)

@@ -160,14 +160,13 @@ class Fragments:
 
 
 def build_fragments(tri: Triangles, quads: Quads, vout, orig_tris: np.ndarray, smooth: np.ndarray,
-                    interpolate, may_discard: bool, primitives: int = 0) -> Fragments:
+                    interpolate, may_discard: bool, primitive_ids=None) -> Fragments:
     """The fragment-shader input for ``quads``: 4 * len(quads) quad-major fragments.
-    ``primitives``: the primitives of one instance; gl_PrimitiveID (k,) int32 counts them
-    from 0 in each instance (GL 4.6 §11.1.3.9, §15.2.2)."""
+    ``primitive_ids``: gl_PrimitiveID (§15.2.2) of each source triangle (None: 0)."""
     frag_coord, values, facing = interpolate(tri, quads, smooth)
     k = len(frag_coord)
     prim = tri.prim[np.repeat(quads.tri, 4)]
-    primitive_id = (prim % max(primitives, 1)).astype(np.int32)
+    primitive_id = (np.zeros(k, np.int32) if primitive_ids is None else primitive_ids[prim])
     varyings = {v.name: values[:, v.start:v.start + int(np.prod(v.shape, dtype=int))]
                 .reshape((k,) + v.shape) for v in vout.smooth_layout}
     if vout.flat_layout:

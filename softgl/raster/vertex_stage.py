@@ -29,6 +29,7 @@ class VertexOutput:
     smooth: (n, C) float32, the interpolated varyings side by side (layout ``smooth_layout``).
     flat: (n, F) float32, the flat varyings (layout ``flat_layout``).
     clip_distance: (n, P) float64, ``gl_ClipDistance`` as written (P = 0 when not written).
+    point_size: (n,) float64 ``gl_PointSize`` as written, or None.
     """
     n: int
     position: np.ndarray
@@ -37,6 +38,7 @@ class VertexOutput:
     flat: np.ndarray
     flat_layout: list
     clip_distance: np.ndarray
+    point_size: np.ndarray | None = None
 
 
 def _count(name: str, value, low: int) -> int:
@@ -117,7 +119,13 @@ def run_vertex_stage(program, attributes, uniforms, instances: int = 1, divisors
     clip = np.asarray(outputs.get("gl_ClipDistance", np.zeros((n, 0))), np.float64)
     if clip.ndim != 2 or len(clip) != n:
         raise ValueError(f"vertex shader gl_ClipDistance: expected an ({n}, P) array, got shape {clip.shape}")
-    varyings = [k for k in outputs if k not in ("gl_Position", "gl_ClipDistance")]
+    point_size = None
+    if "gl_PointSize" in outputs:
+        point_size = np.asarray(outputs["gl_PointSize"], np.float64)
+        if point_size.size != n:
+            raise ValueError(f"vertex shader gl_PointSize: expected ({n},) or ({n}, 1), got shape {point_size.shape}")
+        point_size = point_size.reshape(n)
+    varyings = [k for k in outputs if k not in ("gl_Position", "gl_ClipDistance", "gl_PointSize")]
     for name in varyings:
         if name.startswith("gl_") or name == "discard" or not name.isidentifier():
             raise ValueError(f"vertex shader output {name!r}: not a valid varying name")
@@ -133,5 +141,5 @@ def run_vertex_stage(program, attributes, uniforms, instances: int = 1, divisors
         outputs = dict(outputs, **{k: a * w.reshape((-1,) + (1,) * (a.ndim - 1)) if len(a) == n else a})
     smooth, smooth_layout = _pack(outputs, [k for k in varyings if k not in program.flat], n)
     flat, flat_layout = _pack(outputs, list(program.flat), n)
-    return (VertexOutput(n, position.astype(np.float64), smooth, smooth_layout, flat, flat_layout, clip),
-            per_instance)
+    return (VertexOutput(n, position.astype(np.float64), smooth, smooth_layout, flat, flat_layout, clip,
+                         point_size), per_instance)

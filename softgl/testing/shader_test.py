@@ -132,7 +132,7 @@ class Runner:
             m = re.match(r"SIZE\s+(\d+)\s+(\d+)", r)
             if m:
                 self.size = (int(m.group(1)), int(m.group(2)))
-        self.fb = raster.Framebuffer(*self.size)
+        self.fb = raster.Framebuffer(*self.size, color_format=raster.RGBA8)   # piglit's RGBA8 window
         self.tolerance = np.full(4, TOLERANCE)
         self.uniforms: dict = {}
         self.current_color = (1.0, 1.0, 1.0, 1.0)
@@ -179,7 +179,7 @@ class Runner:
             raise Skip(f"{glsl_type} reading a {'depth' if unit in self.depth else 'colour'} texture")
         return kind(tex, Sampler(**state), **self.depth.get(unit, {}))
 
-    def draw(self, attributes: dict, tris):
+    def draw(self, attributes: dict, tris, mode=raster.TRIANGLES):
         prog = self.program.program(compile="auto" if self.compile else False)
         attrs = {}
         for name in list(self.program.vertex.inputs()) + [n for n in self.program.vertex.builtins_used]:
@@ -194,10 +194,7 @@ class Runner:
         if not attrs:
             attrs["_count"] = np.zeros((len(next(iter(attributes.values()))), 1), np.float32)
         raster.draw(self.fb, prog, attributes=attrs, indices=tris, uniforms=self.uniform_values(),
-                    depth_test=False, clip_distances=self.clip_planes)
-        # an RGBA8 window: GL converts each written colour to 8-bit unorm (GL 4.6 §17.3.7)
-        np.clip(self.fb.color, 0.0, 1.0, out=self.fb.color)
-        self.fb.color[:] = np.round(self.fb.color * 255.0) / 255.0
+                    depth_test=False, clip_distances=self.clip_planes, mode=mode)
 
     def draw_rect(self, x, y, w, h, tex=None):
         pos = np.array([[x, y, 0, 1], [x + w, y, 0, 1], [x, y + h, 0, 1], [x + w, y + h, 0, 1]],
@@ -237,19 +234,15 @@ class Runner:
         self.draw_primitives(mode, attributes)
 
     def draw_primitives(self, mode, attributes):
-        """Triangles of ``mode`` over the vertices of ``attributes`` (GL 4.6 §10.1)."""
+        """``mode``'s primitives over the vertices of ``attributes`` (GL 4.6 §10.1; GL_QUADS,
+        of the compatibility profile, as two triangles each)."""
         k = len(next(iter(attributes.values())))
-        if mode == "GL_TRIANGLES":
-            tris = np.arange(k - k % 3).reshape(-1, 3)
-        elif mode == "GL_TRIANGLE_STRIP":
-            tris = np.array([[i, i + 1, i + 2] if i % 2 == 0 else [i + 1, i, i + 2] for i in range(k - 2)])
-        elif mode == "GL_TRIANGLE_FAN":
-            tris = np.array([[0, i, i + 1] for i in range(1, k - 1)])
-        else:
-            tris = np.array([t for q in range(0, k - 3, 4) for t in ([q, q + 1, q + 2], [q, q + 2, q + 3])])
-        if len(tris) == 0:
+        if mode != "GL_QUADS":
+            self.draw(attributes, None, getattr(raster, mode[3:]))
             return
-        self.draw(attributes, tris.reshape(-1, 3))
+        tris = np.array([t for q in range(0, k - 3, 4) for t in ([q, q + 1, q + 2], [q, q + 2, q + 3])])
+        if len(tris):
+            self.draw(attributes, tris.reshape(-1, 3))
 
     # ----- probes -----
     def probe(self, x0, y0, w, h, expected, line):

@@ -274,3 +274,45 @@ def primitive_ids(mgl, ctx):
     fbo.clear(0.0, 0.0, 1.0, 1.0)
     vao.render(mgl.TRIANGLE_STRIP)
     return fbo.read(components=4)
+
+
+POINT_VS = """#version 330
+in vec4 in_pos;
+in vec4 in_color;
+in float in_size;
+flat out vec4 v_color;
+void main() { v_color = in_color; gl_Position = in_pos; gl_PointSize = in_size; }
+"""
+POINT_FS = """#version 330
+flat in vec4 v_color;
+out vec4 color;
+void main() { color = vec4(gl_PointCoord, v_color.zw); }
+"""
+
+
+def random_points(mgl, ctx, seed, program_size=True):
+    """Random points (some outside the view volume, some straddling the viewport's edge)
+    of random sizes, 1 to 12 pixels, from gl_PointSize (PROGRAM_POINT_SIZE) or, with a
+    shader that does not write it, ctx.point_size; colour gl_PointCoord. RGBA32F bytes."""
+    rng = np.random.default_rng(seed)
+    n = 40
+    w = rng.uniform(0.5, 2.0, (n, 1))
+    pos = np.concatenate([rng.uniform(-1.1, 1.1, (n, 2)), rng.uniform(-1.1, 1.0, (n, 1)), np.ones((n, 1))], 1) * w
+    data = np.concatenate([pos, rng.random((n, 4)), rng.uniform(1, 12, (n, 1))], 1).astype(np.float32)
+    vs = POINT_VS if program_size else POINT_VS.replace("gl_PointSize = in_size;", "")
+    prog = ctx.program(vertex_shader=vs, fragment_shader=POINT_FS)
+    names = ("in_pos", "in_color", "in_size") if program_size else ("in_pos", "in_color")
+    vao = ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "4f 4f 1f" if program_size else "4f 4f 4x",
+                                   *names)])
+    fbo = ctx.framebuffer(color_attachments=[ctx.texture((53, 41), 4, dtype="f4")])
+    fbo.use()
+    fbo.clear(-1.0, -1.0, -1.0, -1.0)
+    # llvmpipe cuts points sized by gl_PointSize at the viewport (GL does not clip a point's
+    # square, §13.7, nor does softgl): a viewport beyond the framebuffer for those
+    fbo.viewport = (-8, -8, 69, 57) if program_size else (3, -2, 47, 40)
+    ctx.enable_only(mgl.PROGRAM_POINT_SIZE if program_size else mgl.NOTHING)
+    ctx.point_size = float(rng.uniform(1, 9))
+    vao.render(mgl.POINTS)
+    ctx.enable_only(mgl.NOTHING)
+    ctx.point_size = 1.0
+    return fbo.read(components=4, dtype="f4")

@@ -122,3 +122,21 @@ def test_primitive_id_matches_llvmpipe(gl):
     a, b = (np.frombuffer(x, np.uint8).reshape(40, 48, 4) for x in (expected, got))
     assert len(np.unique(a[..., 0])) > 5
     np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("program_size", [True, False])
+def test_points_match_llvmpipe(gl, seed, program_size):
+    """POINTS of 1-12 pixels (gl_PointSize, or ctx.point_size for a shader that does not
+    write it) near and across the viewport's edges: coverage identical on >= 99.8 % of
+    the pixels (square edges through pixel centres of overlapping points may differ),
+    gl_PointCoord within 7e-4 for 99 % of the pixels both cover and 1.5e-3 for 99 % of
+    the components (llvmpipe interpolates in float32; the rest are pixels on the shared
+    edge of two overlapping squares, which each side gives to another point)."""
+    expected, got = _run(gl, scripts.random_points, seed, program_size)
+    a, b = (np.frombuffer(x, np.float32).reshape(41, 53, 4) for x in (expected, got))
+    assert np.mean((a[..., 0] >= 0) == (b[..., 0] >= 0)) >= 0.998
+    both = (a[..., 0] >= 0) & (b[..., 0] >= 0)
+    d = np.abs(a[..., :2] - b[..., :2])[both]
+    assert np.quantile(d, 0.99) <= 7e-4
+    assert np.mean(d <= 1.5e-3) >= 0.99

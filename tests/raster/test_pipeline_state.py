@@ -151,7 +151,8 @@ def stateful_scenes(draw):
     w = rng.uniform(0.3, 2.0, (n, 1))
     pos = np.concatenate([rng.uniform(-1.3, 1.3, (n, 2)) * w, rng.uniform(-1.2, 1.2, (n, 1)) * w, w], 1)
     color = rng.uniform(-0.2, 1.2, (n, 4)).astype(np.float32)
-    options = {"mode": draw(st.sampled_from([sg.TRIANGLES, sg.TRIANGLE_STRIP, sg.TRIANGLE_FAN])),
+    options = {"mode": draw(st.sampled_from([sg.TRIANGLES, sg.TRIANGLE_STRIP, sg.TRIANGLE_FAN, sg.POINTS])),
+               "point_size": float(rng.uniform(1, 9)),
                "front_face": draw(st.sampled_from(["ccw", "cw"])),
                "cull_face": draw(st.sampled_from([None, "back", "front"])),
                "depth_test": draw(st.booleans()),
@@ -212,7 +213,8 @@ def test_colour_mask_and_min_max_equations(backend):
 
 
 @pytest.mark.parametrize("options, match", [
-    ({"mode": sg.POINTS}, "mode"), ({"mode": "quads"}, "mode"),
+    ({"mode": sg.LINES}, "mode"), ({"mode": "quads"}, "mode"),
+    ({"mode": sg.POINTS, "point_size": 0}, "point_size"),
     ({"blend": ("one", "two")}, "blend"), ({"blend": (1, 1, 1)}, "blend"),
     ({"blend": "alpha", "blend_equation": "plus"}, "blend_equation"),
     ({"blend_color": (1, 2)}, "blend_color"), ({"viewport": (0, 0, -1, 4)}, "viewport"),
@@ -282,3 +284,25 @@ def test_multiple_targets_and_frag_depth_on_both_backends(backend):
     with pytest.raises(ValueError, match="tuple of 3"):
         sg.draw(fb, sg.Program(vertex=prog.vertex, fragment=lambda f, u: f.gl_FragCoord, outputs=3,
                                compile=False), {"a_pos": tri}, depth_test=False)
+
+
+@pytest.mark.filterwarnings("error::softgl.compile.CompileFallbackWarning")
+def test_points_cover_their_square_and_give_point_coord(backend):
+    """A 4-pixel point at a pixel corner covers the 4 x 4 pixels around it, gl_PointCoord
+    (0, 0) at the top left; a point outside the view volume is dropped whole (compiled)."""
+    pos = np.array([[0.0, 0.0, 0.0, 1.0], [0.999, 0.0, 0.0, 1.0], [0.0, 0.0, 1.5, 1.0]], np.float32)
+
+    def vs(v, u):
+        return {"gl_Position": v.a_pos, "gl_PointSize": np.full(3, 4.0)}
+    prog = sg.Program(vertex=vs, fragment=lambda f, u: sg.vec4(f.gl_PointCoord, 0.0, 1.0))
+    fb = sg.Framebuffer(16, 16)
+    with sg.use_backend(backend):
+        sg.draw(fb, prog, {"a_pos": pos}, mode=sg.POINTS, program_point_size=True)
+    covered = fb.color[..., 3] == 1
+    expected = np.zeros((16, 16), bool)
+    expected[6:10, 6:10] = True                  # the point at x = 16 is cut by the framebuffer
+    expected[6:10, 14:16] = True
+    np.testing.assert_array_equal(covered, expected)
+    s = (np.arange(6, 10) + 0.5 - 6) / 4
+    np.testing.assert_allclose(fb.color[6, 6:10, 0], s, atol=1e-6)
+    np.testing.assert_allclose(fb.color[6:10, 6, 1], 1 - s, atol=1e-6)     # t = 0 at the top
