@@ -77,8 +77,6 @@ def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertic
         raise Error("no framebuffer is bound: call fbo.use() first")
     if ctx.wireframe:
         raise NotImplementedError("softgl.moderngl: wireframe (polygon mode LINE)")
-    if tuple(ctx.polygon_offset) != (0.0, 0.0):
-        raise NotImplementedError("softgl.moderngl: polygon_offset")
     cull = _cull(ctx)
     if cull == "all" or ctx.flags & RASTERIZER_DISCARD:
         return
@@ -106,7 +104,9 @@ def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertic
             restart_index=restart_index,
             provoking_vertex=ctx.provoking_vertex, front_face=ctx.front_face,
             viewport=fbo.viewport, scissor=fbo.scissor, color_mask=mask, point_size=ctx.point_size,
-            program_point_size=bool(ctx.flags & PROGRAM_POINT_SIZE))
+            program_point_size=bool(ctx.flags & PROGRAM_POINT_SIZE),
+            # moderngl enables GL_POLYGON_OFFSET_FILL when either value is non-zero
+            polygon_offset=tuple(ctx.polygon_offset) if any(ctx.polygon_offset) else None)
     if any(mask):
         for image, attachment in zip(target.colors, colours):
             attachment.store(image)

@@ -7,8 +7,8 @@ string or by their GL enum value.
 
 The depth buffer's format decides what a fragment's depth is tested and stored as
 (§13.8.1, §2.3.5.2): DEPTH_COMPONENT32F keeps the float32 window z; DEPTH_COMPONENT24
-converts it to 24-bit fixed point, round(z (2^24 - 1)), held in ``fb.depth`` as the
-float32 nearest to k / (2^24 - 1) (distinct k stay distinct and ordered).
+converts it to 24-bit fixed point, round(clamp(z, 0, 1) (2^24 - 1)), held in ``fb.depth``
+as the float32 nearest to k / (2^24 - 1) (distinct k stay distinct and ordered).
 """
 from __future__ import annotations
 
@@ -30,14 +30,14 @@ _TOP24 = np.float64(2 ** 24 - 1)
 def stored_depth(fmt: int, z):
     """Fast path: the window depth ``z`` (float32) as a buffer of format code ``fmt`` holds it."""
     if fmt == 1:
-        return np.float32(np.rint(np.float64(z) * _TOP24) / _TOP24)
+        return np.float32(np.rint(min(max(np.float64(z), 0.0), 1.0) * _TOP24) / _TOP24)
     return z
 
 
 def stored_depth_array(fmt: int, z: np.ndarray) -> np.ndarray:
     """Reference path of stored_depth over an array."""
     if fmt == 1:
-        return (np.rint(z.astype(np.float64) * _TOP24) / _TOP24).astype(np.float32)
+        return (np.rint(np.clip(z.astype(np.float64), 0.0, 1.0) * _TOP24) / _TOP24).astype(np.float32)
     return z
 
 

@@ -53,6 +53,7 @@ from .framebuffer import MAX_SIZE, Framebuffer
 from .program import Program
 from .points import expand_points, point_sizes
 from .setup import Window, setup_triangles
+from .setup import polygon_offset as offset_triangles
 from .state import (CCW, CW, FRONT_FACES, FUNC_ADD, LAST_VERTEX_CONVENTION, MODES, POINTS,
                     TRIANGLES, blend_state, gl_enum, rectangle)
 from .state import color_mask as color_mask_of
@@ -179,13 +180,22 @@ def _window(fb: Framebuffer, viewport, depth_range, scissor, front_face, points:
     return Window((vx, vy, vw, vh), depth_range_of(depth_range), (x0, y0, x1, y1), clockwise)
 
 
+def _offset(value) -> tuple[float, float]:
+    try:
+        factor, units = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise TypeError(f"polygon_offset: expected None or (factor, units), got {value!r}") from None
+    return factor, units
+
+
 def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, uniforms=None,
          depth_test: bool = True, cull_face=None, *, depth_func="less", depth_write: bool = True,
          blend=None, clip_distances=(), mode=TRIANGLES, instances: int = 1, divisors=None,
          vertices=None, restart_index=None, provoking_vertex=LAST_VERTEX_CONVENTION,
          front_face=CCW, viewport=None, depth_range=(0.0, 1.0), scissor=None,
          color_mask=(True, True, True, True), blend_equation=FUNC_ADD,
-         blend_color=(0.0, 0.0, 0.0, 0.0), point_size=1.0, program_point_size: bool = False) -> None:
+         blend_color=(0.0, 0.0, 0.0, 0.0), point_size=1.0, program_point_size: bool = False,
+         polygon_offset=None) -> None:
     """Draw triangles into ``fb`` (see API.md; GL's names for every state).
 
     Args:
@@ -228,6 +238,8 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         point_size: glPointSize, the size of POINTS (§14.4).
         program_point_size: GL_PROGRAM_POINT_SIZE: the vertex shader's ``gl_PointSize``
             output sizes the points instead; the fragment shader reads ``f.gl_PointCoord``.
+        polygon_offset: None (GL_POLYGON_OFFSET_FILL off) or glPolygonOffset's (factor,
+            units) for triangles (§14.6.5; setup.polygon_offset).
     """
     if not isinstance(fb, Framebuffer):
         raise TypeError(f"fb: expected a Framebuffer, got {type(fb).__name__}")
@@ -265,6 +277,9 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
     tri = setup_triangles(clipped.position, clipped.tris, clipped.prim, window, cull_face)
     if len(tri) == 0:
         return
+    if polygon_offset is not None and not points:
+        factor, units = _offset(polygon_offset)
+        offset_triangles(tri, factor, units, fb.depth_code)
     test = bool(depth_test)
     if test and out.bstate[0] == 0 and not program.discard and not program.writes_depth:
         quads = raster.visible_quads(tri, fb.depth, code, bool(depth_write), fb.depth_code)

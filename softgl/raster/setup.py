@@ -235,6 +235,27 @@ def setup_reference(position: np.ndarray, tris: np.ndarray, prim: np.ndarray,
                      bbox=np.ascontiguousarray(bbox[visible]))
 
 
+def polygon_offset(tri: Triangles, factor: float, units: float, depth_code: int) -> None:
+    """glPolygonOffset (GL 4.6 §14.6.5) applied to ``tri`` in place: each triangle's depth
+    moves by o = factor * max(|dz/dx|, |dz/dy|) + units * r, its window-space depth slope
+    and the depth buffer's minimum resolvable difference r (implementation-defined): for
+    DEPTH_COMPONENT24 (``depth_code`` 1) 2^-23, two 24-bit steps, as Mesa llvmpipe uses; for
+    float32 depth 2^(e - 23), e the exponent of the triangle's largest vertex depth. As sum_i E_i = 2 area exactly, adding o / (2 area)
+    to each zs_i adds o to the interpolated depth; one numpy step after either backend's
+    setup, so both agree."""
+    if len(tri) == 0:
+        return
+    dzdx = np.abs((tri.edge[:, :, 1] * tri.zs).sum(axis=1))
+    dzdy = np.abs((tri.edge[:, :, 2] * tri.zs).sum(axis=1))
+    if depth_code == 1:
+        r = np.full(len(tri), 2.0 ** -23)
+    else:
+        zmax = (tri.zs * tri.area2[:, None]).max(axis=1)
+        r = np.ldexp(1.0, np.frexp(zmax)[1] - 24)           # frexp's exponent is e + 1
+    offset = factor * np.maximum(dzdx, dzdy) + units * r
+    tri.zs += (offset / tri.area2)[:, None]
+
+
 def edge_values(tri: Triangles, t: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """E_i at the centres of pixels (x, y) of triangles t, all (k,): (k, 3) int64."""
     e = tri.edge[t]

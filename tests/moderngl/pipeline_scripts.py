@@ -316,3 +316,29 @@ def random_points(mgl, ctx, seed, program_size=True):
     ctx.enable_only(mgl.NOTHING)
     ctx.point_size = 1.0
     return fbo.read(components=4, dtype="f4")
+
+
+def polygon_offset(mgl, ctx, seed, level=False):
+    """Random tilted (or, ``level``, constant-depth) triangles drawn with
+    glPolygonOffset(factor, units) into a cleared 24-bit depth buffer (depth test
+    ALWAYS); the depth bytes."""
+    rng = np.random.default_rng(seed)
+    n = 3 * 6
+    pos = np.concatenate([rng.uniform(-1.2, 1.2, (n, 2)), rng.uniform(-0.6, 0.6, (n, 1)), np.ones((n, 1))], 1)
+    if level:
+        pos[:, 2] = np.repeat(np.round(pos[::3, 2] * 64) / 64, 3)
+    data = np.concatenate([pos, np.ones((n, 4))], 1).astype(np.float32)
+    prog = ctx.program(vertex_shader=FLAT_VS, fragment_shader=FLAT_FS)
+    vao = ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "4f 4f", "in_pos", "in_color")])
+    fbo = ctx.framebuffer(color_attachments=[ctx.texture((48, 40), 4)],
+                          depth_attachment=ctx.depth_renderbuffer((48, 40)))
+    fbo.use()
+    fbo.clear(depth=1.0)
+    ctx.enable_only(mgl.DEPTH_TEST)
+    ctx.depth_func = "1"
+    ctx.polygon_offset = (float(rng.uniform(-2, 2)), float(rng.integers(-40, 40)))
+    vao.render(mgl.TRIANGLES)
+    ctx.polygon_offset = (0.0, 0.0)
+    ctx.depth_func = "<"
+    ctx.enable_only(mgl.NOTHING)
+    return fbo.read(components=1, attachment=-1, dtype="f4")

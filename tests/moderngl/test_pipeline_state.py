@@ -140,3 +140,23 @@ def test_points_match_llvmpipe(gl, seed, program_size):
     d = np.abs(a[..., :2] - b[..., :2])[both]
     assert np.quantile(d, 0.99) <= 7e-4
     assert np.mean(d <= 1.5e-3) >= 0.99
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_polygon_offset_matches_llvmpipe(gl, seed):
+    """glPolygonOffset(factor in [-2, 2], units in [-40, 40]) on random tilted triangles into
+    24-bit depth: same pixels, depth within 2e-4 on 99 % of them and 5e-3 everywhere (the
+    slope term: float32 planes in llvmpipe, the snapped edge functions in softgl, which
+    differ by ~1e-3 of it on steep slivers; r = 2^-23 on both)."""
+    expected, got = _run(gl, scripts.polygon_offset, seed)
+    a, b = (np.frombuffer(x, np.float32).reshape(40, 48) for x in (expected, got))
+    np.testing.assert_array_equal(a < 1, b < 1)
+    d = np.abs(a - b)
+    assert d.max() <= 5e-3 and np.quantile(d[a < 1], 0.99) <= 2e-4
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_polygon_offset_units_are_exact(gl, seed):
+    """Constant-depth triangles (no slope term): the units * r offset, identical."""
+    expected, got = _run(gl, scripts.polygon_offset, seed, True)
+    assert got == expected

@@ -61,7 +61,6 @@ def test_points_and_lines_are_not_implemented(ctx, mode, name):
 
 @pytest.mark.parametrize("setup, feature", [
     (lambda ctx: setattr(ctx, "wireframe", True), "wireframe"),
-    (lambda ctx: setattr(ctx, "polygon_offset", (1.0, 1.0)), "polygon_offset"),
 ])
 def test_fixed_function_outside_the_subset(ctx, setup, feature):
     _, vao = _triangle(ctx)

@@ -153,6 +153,7 @@ def stateful_scenes(draw):
     color = rng.uniform(-0.2, 1.2, (n, 4)).astype(np.float32)
     options = {"mode": draw(st.sampled_from([sg.TRIANGLES, sg.TRIANGLE_STRIP, sg.TRIANGLE_FAN, sg.POINTS])),
                "point_size": float(rng.uniform(1, 9)),
+               "polygon_offset": draw(st.sampled_from([None, (1.5, -3.0), (-1.0, 8.0)])),
                "front_face": draw(st.sampled_from(["ccw", "cw"])),
                "cull_face": draw(st.sampled_from([None, "back", "front"])),
                "depth_test": draw(st.booleans()),
@@ -222,6 +223,7 @@ def test_colour_mask_and_min_max_equations(backend):
     ({"color_mask": (True, False)}, "color_mask"), ({"front_face": "left"}, "front_face"),
     ({"provoking_vertex": 3}, "provoking_vertex"), ({"instances": -1}, "instances"),
     ({"divisors": {"a_nope": 1}}, "divisors"), ({"depth_range": "near"}, "depth_range"),
+    ({"polygon_offset": 1.0}, "polygon_offset"),
 ])
 def test_bad_state_is_named(options, match):
     tri = np.array([[-1, -1, 0, 1], [1, -1, 0, 1], [-1, 1, 0, 1]], np.float32)
