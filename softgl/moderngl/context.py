@@ -42,6 +42,7 @@ class Context:
         # enables; None: off; an int: glPrimitiveRestartIndex)
         self.blend_color, self.depth_range = (0.0, 0.0, 0.0, 0.0), (0.0, 1.0)
         self.primitive_restart = "fixed"
+        self._depth_clamp_range = None
         self.point_size, self.line_width = 1.0, 1.0
         self.texture_units, self.sampler_units = {}, {}
         self.max_texture_units, self.max_anisotropy, self.max_samples = 32, 16.0, 0
@@ -82,6 +83,17 @@ class Context:
     @scissor.setter
     def scissor(self, value) -> None:
         self._bound().scissor = None if value is None else tuple(value)
+
+    @property
+    def depth_clamp_range(self):
+        """moderngl's depth clamp: (near, far) enables GL_DEPTH_CLAMP with that glDepthRange;
+        None disables it (and restores the depth range (0, 1))."""
+        return self._depth_clamp_range
+
+    @depth_clamp_range.setter
+    def depth_clamp_range(self, value) -> None:
+        self._depth_clamp_range = None if value is None else tuple(float(v) for v in value)
+        self.depth_range = (0.0, 1.0) if value is None else self._depth_clamp_range
 
     def _bound(self) -> Framebuffer:
         if self.fbo is None:

@@ -106,7 +106,8 @@ def draw(ctx, prog, attributes: dict, indices, mode: int, instances: int, vertic
             viewport=fbo.viewport, scissor=fbo.scissor, color_mask=mask, point_size=ctx.point_size,
             program_point_size=bool(ctx.flags & PROGRAM_POINT_SIZE),
             # moderngl enables GL_POLYGON_OFFSET_FILL when either value is non-zero
-            polygon_offset=tuple(ctx.polygon_offset) if any(ctx.polygon_offset) else None)
+            polygon_offset=tuple(ctx.polygon_offset) if any(ctx.polygon_offset) else None,
+            depth_clamp=ctx.depth_clamp_range is not None)
     if any(mask):
         for image, attachment in zip(target.colors, colours):
             attachment.store(image)

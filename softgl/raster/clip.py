@@ -112,17 +112,19 @@ def _clip_polygons(poly: np.ndarray, count: np.ndarray, plane: np.ndarray):
     return np.take_along_axis(candidates, order[:, :, None], axis=1), keep.sum(axis=1)
 
 
-def _classify_reference(position: np.ndarray, tris: np.ndarray):
+def _classify_reference(position: np.ndarray, tris: np.ndarray, depth_clamp: bool = False):
     """(keep, whole) (m,) bool: not dropped (finite, not wholly outside one view-volume
     plane); and of those, inside every clip plane. Plane distances are the elementwise
     float64 expressions z + w, w - z, x + GUARD w, ... (no fused multiply-add), which
-    _classify_numba evaluates identically."""
+    _classify_numba evaluates identically. ``depth_clamp``: no near and far planes
+    (GL_DEPTH_CLAMP, §13.7), whose distances then read as positive."""
     x, y, z, w = position.T
     with np.errstate(invalid="ignore", over="ignore"):
         finite = np.isfinite(position).all(axis=1)[tris].all(axis=1)
-        view = np.stack([z + w, w - z, x + w, w - x, y + w, w - y], axis=1)
+        near, far = (np.abs(w) + 1.0, np.abs(w) + 1.0) if depth_clamp else (z + w, w - z)
+        view = np.stack([near, far, x + w, w - x, y + w, w - y], axis=1)
         gw = GUARD * w
-        guard = np.stack([z + w, w - z, x + gw, gw - x, y + gw, gw - y], axis=1)
+        guard = np.stack([near, far, x + gw, gw - x, y + gw, gw - y], axis=1)
         outside_view = (view < 0)[tris].all(axis=1).any(axis=1)
         inside_all = (guard >= 0).all(axis=1)[tris].all(axis=1)
     keep = finite & ~outside_view
@@ -130,7 +132,7 @@ def _classify_reference(position: np.ndarray, tris: np.ndarray):
 
 
 @njit
-def _classify_numba(position, tris):
+def _classify_numba(position, tris, depth_clamp):
     n, m = len(position), len(tris)
     out_bits = np.empty(n, np.int64)        # bit p: outside view plane p
     in_all = np.empty(n, np.bool_)
@@ -139,9 +141,10 @@ def _classify_numba(position, tris):
         x, y, z, w = position[v, 0], position[v, 1], position[v, 2], position[v, 3]
         finite[v] = np.isfinite(x) and np.isfinite(y) and np.isfinite(z) and np.isfinite(w)
         gw = GUARD * w
-        out_bits[v] = ((z + w < 0) * 1 | (w - z < 0) * 2 | (x + w < 0) * 4 | (w - x < 0) * 8
+        near, far = (abs(w) + 1.0, abs(w) + 1.0) if depth_clamp else (z + w, w - z)
+        out_bits[v] = ((near < 0) * 1 | (far < 0) * 2 | (x + w < 0) * 4 | (w - x < 0) * 8
                        | (y + w < 0) * 16 | (w - y < 0) * 32)
-        in_all[v] = (z + w >= 0 and w - z >= 0 and x + gw >= 0 and gw - x >= 0
+        in_all[v] = (near >= 0 and far >= 0 and x + gw >= 0 and gw - x >= 0
                      and y + gw >= 0 and gw - y >= 0)
     keep = np.empty(m, np.bool_)
     whole = np.empty(m, np.bool_)
@@ -154,18 +157,20 @@ def _classify_numba(position, tris):
 
 
 def clip_triangles(position: np.ndarray, smooth: np.ndarray, tris: np.ndarray,
-                   distances: np.ndarray | None = None) -> Clipped:
+                   distances: np.ndarray | None = None, depth_clamp: bool = False) -> Clipped:
     """Drop, pass through or clip each triangle (m, 3) of vertices ``position`` (n, 4).
 
     ``distances`` (n, P) float64: the enabled user clip distances (gl_ClipDistance[i],
     §13.7.1), interpolated linearly like the varyings; a point is kept where every one is
     >= 0, so a triangle with all three vertices below 0 on one distance is dropped.
+    ``depth_clamp``: GL_DEPTH_CLAMP, no clipping at the near and far planes (the guard band
+    still drops what lies behind the eye, w <= 0).
     """
     if current_backend() == "numba":
         keep, whole = _classify_numba(np.ascontiguousarray(position, np.float64),
-                                      np.ascontiguousarray(tris, np.int64))
+                                      np.ascontiguousarray(tris, np.int64), bool(depth_clamp))
     else:
-        keep, whole = _classify_reference(position, tris)
+        keep, whole = _classify_reference(position, tris, depth_clamp)
     user = np.zeros((len(position), 0)) if distances is None else np.asarray(distances, np.float64)
     if user.shape[1]:
         with np.errstate(invalid="ignore"):
@@ -181,9 +186,10 @@ def clip_triangles(position: np.ndarray, smooth: np.ndarray, tris: np.ndarray,
     c = smooth.shape[1]
     poly = np.concatenate([position[v], smooth[v].astype(np.float64), user[v]], axis=2)
     count = np.full(len(cross), 3)
-    planes = np.zeros((len(_CLIP_PLANES) + user.shape[1], poly.shape[2]))
-    planes[:len(_CLIP_PLANES), :4] = _CLIP_PLANES
-    planes[np.arange(len(_CLIP_PLANES), len(planes)), 4 + c + np.arange(user.shape[1])] = 1.0
+    fixed = _CLIP_PLANES[2:] if depth_clamp else _CLIP_PLANES
+    planes = np.zeros((len(fixed) + user.shape[1], poly.shape[2]))
+    planes[:len(fixed), :4] = fixed
+    planes[np.arange(len(fixed), len(planes)), 4 + c + np.arange(user.shape[1])] = 1.0
     for plane in planes:
         poly, count = _clip_polygons(poly, count, plane)
     # Fan triangulation (0, j, j + 1), j = 1 .. count - 2, of each clipped polygon.

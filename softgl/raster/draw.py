@@ -195,7 +195,7 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
          front_face=CCW, viewport=None, depth_range=(0.0, 1.0), scissor=None,
          color_mask=(True, True, True, True), blend_equation=FUNC_ADD,
          blend_color=(0.0, 0.0, 0.0, 0.0), point_size=1.0, program_point_size: bool = False,
-         polygon_offset=None) -> None:
+         polygon_offset=None, depth_clamp: bool = False) -> None:
     """Draw triangles into ``fb`` (see API.md; GL's names for every state).
 
     Args:
@@ -240,6 +240,8 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
             output sizes the points instead; the fragment shader reads ``f.gl_PointCoord``.
         polygon_offset: None (GL_POLYGON_OFFSET_FILL off) or glPolygonOffset's (factor,
             units) for triangles (§14.6.5; setup.polygon_offset).
+        depth_clamp: GL_DEPTH_CLAMP (§13.7): no clipping at the near and far planes; each
+            fragment's depth is clamped to the depth range instead (before the test).
     """
     if not isinstance(fb, Framebuffer):
         raise TypeError(f"fb: expected a Framebuffer, got {type(fb).__name__}")
@@ -252,7 +254,8 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
     bstate, bcolor = blend_state(blend, blend_equation, blend_color)
     out = ColorWrite(bstate, bcolor, color_mask_of(color_mask), fb.format_code)
     points = gl_enum("mode", mode, MODES) == POINTS
-    window = _window(fb, viewport, depth_range, scissor, front_face, points)
+    window = replace(_window(fb, viewport, depth_range, scissor, front_face, points),
+                     depth_clamp=bool(depth_clamp))
     raster, interpolate = _BACKENDS[current_backend()]
     u = SimpleNamespace(**(uniforms or {}))
 
@@ -263,7 +266,7 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         one = point_sequence(indices, n, restart_index)
         sizes = point_sizes(vout, point_size, program_point_size)
         vout, orig_tris, drawn = expand_points(vout, (one[None] + copies[:, None]).reshape(-1), sizes,
-                                               window.viewport, distances)
+                                               window.viewport, distances, bool(depth_clamp))
         primitive_ids = (drawn % max(len(one), 1)).astype(np.int32)
         distances = vout.clip_distance
         window, cull_face = replace(window, clockwise=False), None     # points face the front
@@ -271,7 +274,7 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         one = assemble(indices, n, mode, provoking_vertex, restart_index)
         orig_tris = one if len(copies) == 1 else (one[None] + copies[:, None, None]).reshape(-1, 3)
         primitive_ids = (np.arange(len(orig_tris)) % max(len(one), 1)).astype(np.int32)
-    clipped = clip_triangles(vout.position, vout.smooth, orig_tris, distances)
+    clipped = clip_triangles(vout.position, vout.smooth, orig_tris, distances, bool(depth_clamp))
     if window.rect[0] > window.rect[2] or window.rect[1] > window.rect[3]:
         return                             # nothing of the viewport (or scissor box) is on fb
     tri = setup_triangles(clipped.position, clipped.tris, clipped.prim, window, cull_face)
@@ -281,14 +284,17 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         factor, units = _offset(polygon_offset)
         offset_triangles(tri, factor, units, fb.depth_code)
     test = bool(depth_test)
+    zclamp = (min(window.depth_range), max(window.depth_range)) if depth_clamp else None
     if test and out.bstate[0] == 0 and not program.discard and not program.writes_depth:
-        quads = raster.visible_quads(tri, fb.depth, code, bool(depth_write), fb.depth_code)
+        quads = raster.visible_quads(tri, fb.depth, code, bool(depth_write), fb.depth_code, zclamp)
         test = False                       # already resolved: each record writes what it won
     else:
         quads = raster.covered_quads(tri, fb.width, fb.height)
     if len(quads) == 0:
         return
     colours, z, keep = _shade(program, tri, quads, vout, clipped, orig_tris, u, interpolate, primitive_ids)
+    if test and zclamp is not None:
+        z = np.clip(z, np.float32(zclamp[0]), np.float32(zclamp[1]))
     if test and fb.depth_code:
         z = stored_depth_array(fb.depth_code, z)
     _resolve_all(raster, quads, z, colours, keep, fb, test, code, bool(depth_write), out)

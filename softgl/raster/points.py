@@ -1,6 +1,7 @@
 """Points (GL 4.6 §14.4): each point becomes the window-aligned square it rasterizes as.
 
-A point is kept if its vertex lies in the view volume (-w <= x, y, z <= w, §13.7) and on
+A point is kept if its vertex lies in the view volume (-w <= x, y, z <= w, §13.7; z
+unbounded under GL_DEPTH_CLAMP) and on
 the inside of every enabled user clip distance, else dropped whole. A kept point of size
 s (gl_PointSize where the program writes it and ``program_point_size`` is on, else
 glPointSize's value; clamped to [1, MAX_POINT_SIZE]) covers the pixels whose centres lie
@@ -41,7 +42,7 @@ def point_sizes(vout: VertexOutput, point_size, program_point_size: bool) -> np.
 
 
 def expand_points(vout: VertexOutput, points: np.ndarray, sizes: np.ndarray, viewport,
-                  distances: np.ndarray):
+                  distances: np.ndarray, depth_clamp: bool = False):
     """The squares of the kept ``points`` (p,) vertex indices: a VertexOutput of their
     4 p corners (varyings repeated, gl_PointCoord added as a smooth varying), the
     triangles (2 q, 3) over it (provoking corner last) and the point each triangle draws
@@ -49,7 +50,8 @@ def expand_points(vout: VertexOutput, points: np.ndarray, sizes: np.ndarray, vie
     pos = vout.position[points]
     x, y, z, w = pos.T
     with np.errstate(invalid="ignore"):
-        inside = (np.isfinite(pos).all(axis=1) & (np.abs(x) <= w) & (np.abs(y) <= w) & (np.abs(z) <= w))
+        inside = (np.isfinite(pos).all(axis=1) & (np.abs(x) <= w) & (np.abs(y) <= w)
+                  & ((np.abs(z) <= w) | depth_clamp))
         if distances.shape[1]:
             inside &= (distances[points] >= 0).all(axis=1)
     keep = np.flatnonzero(inside)

@@ -65,8 +65,8 @@ def _span(e, d, x0, lo, hi):
 
 
 @njit_parallel
-def _visible_records(start, items, edge, bias, zs, bbox, depth, winner, code, write, dfmt, tile,
-                     ntx, rec_xy, rec_tri, count):
+def _visible_records(start, items, edge, bias, zs, bbox, depth, winner, code, write, dfmt, zclamp,
+                     tile, ntx, rec_xy, rec_tri, count):
     """The early depth pass and the winning-quad list, fused: each tile, still in cache,
     runs the depth pass over its triangles in primitive order, then emits its winning
     (quad, triangle) records into its own scratch rows (rec_xy: local qx | qy << 8 |
@@ -95,9 +95,11 @@ def _visible_records(start, items, edge, bias, zs, bbox, depth, winner, code, wr
                 lo, hi = _span(e2 + c2, dx2, x0, lo, hi)
                 for x in range(lo, hi + 1):
                     s = x - x0
-                    zf = stored_depth(dfmt, np.float32(np.float64(e0 + s * dx0) * z0
-                                                       + np.float64(e1 + s * dx1) * z1
-                                                       + np.float64(e2 + s * dx2) * z2))
+                    zf = np.float32(np.float64(e0 + s * dx0) * z0 + np.float64(e1 + s * dx1) * z1
+                                    + np.float64(e2 + s * dx2) * z2)
+                    if zclamp[0] <= zclamp[1]:                # GL_DEPTH_CLAMP
+                        zf = min(max(zf, zclamp[0]), zclamp[1])
+                    zf = stored_depth(dfmt, zf)
                     if depth_pass(code, zf, depth[y, x]):
                         if write:
                             depth[y, x] = zf
@@ -204,9 +206,11 @@ def covered_quads(tri: Triangles, width: int, height: int) -> Quads:
                      width, height, TILE, ntx)
 
 
-def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0):
+def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0,
+                  zclamp=None):
     """Early depth pass and its winning quad records, in one kernel per tile (fragment
-    depths as a buffer of format code ``dfmt`` stores them).
+    depths clamped to ``zclamp`` (lo, hi) if given, then as a buffer of format code
+    ``dfmt`` stores them).
 
     Updates ``depth`` if ``write``; returns the Quads of every (quad, triangle) pair that
     won a pixel, mask = the pixels it won (rasterize_reference.visible_quads).
@@ -220,7 +224,8 @@ def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfm
     rec_tri = np.empty((ntiles, TILE * TILE), np.int32)
     count = np.empty(ntiles, np.int64)
     _visible_records(start, items, tri.edge, tri.bias, tri.zs, tri.bbox, depth, winner,
-                     code, write, dfmt, TILE, ntx, rec_xy, rec_tri, count)
+                     code, write, dfmt, np.array((1.0, 0.0) if zclamp is None else zclamp, np.float32),
+                     TILE, ntx, rec_xy, rec_tri, count)
     tile_start = np.zeros(ntiles + 1, np.int64)
     np.cumsum(count, out=tile_start[1:])
     r = int(tile_start[-1])

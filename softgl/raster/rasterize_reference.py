@@ -53,7 +53,8 @@ def _layers(x: np.ndarray, y: np.ndarray, width: int):
         yield np.flatnonzero(rank == layer)
 
 
-def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0) -> np.ndarray:
+def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0,
+               zclamp=None) -> np.ndarray:
     """Depth-only pass (early depth test): the last triangle to pass at each pixel.
 
     Updates ``depth`` (H, W) float32 in place if ``write``; returns (H, W) int32 triangle
@@ -64,7 +65,10 @@ def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: 
     x, y, covered = quads.fragment_pixels()
     t = np.repeat(quads.tri, 4)
     x, y, t = x[covered], y[covered], t[covered]
-    z = stored_depth_array(dfmt, depth_from_edges(tri, t, edge_values(tri, t, x, y)))
+    z = depth_from_edges(tri, t, edge_values(tri, t, x, y))
+    if zclamp is not None:
+        z = np.clip(z, np.float32(zclamp[0]), np.float32(zclamp[1]))
+    z = stored_depth_array(dfmt, z)
     winner = np.full(depth.shape, -1, np.int32)
     for f in _layers(x, y, width):
         f = f[depth_pass_array(code, z[f], depth[y[f], x[f]])]
@@ -74,9 +78,10 @@ def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: 
     return winner
 
 
-def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0) -> Quads:
+def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0,
+                  zclamp=None) -> Quads:
     """Early depth pass and the (quad, triangle) records of the pixels each triangle won."""
-    return winner_quads(visibility(tri, depth, code, write, dfmt))
+    return winner_quads(visibility(tri, depth, code, write, dfmt, zclamp))
 
 
 def winner_quads(winner: np.ndarray) -> Quads:

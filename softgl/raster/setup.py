@@ -3,7 +3,8 @@
 GL 4.6 §13.8 (coordinate transformations): normalized device coordinates are clip
 coordinates divided by w; the viewport (x, y, W, H) maps them to window coordinates
 x_w = (x_d + 1) W / 2 + x, y_w = (y_d + 1) H / 2 + y, and the depth range (n, f) maps
-z_d to z_w = z_d (f - n) / 2 + (n + f) / 2, clamped to [min(n, f), max(n, f)] (§13.8.1).
+z_d to z_w = z_d (f - n) / 2 + (n + f) / 2, clamped to [min(n, f), max(n, f)] (§13.8.1;
+with GL_DEPTH_CLAMP each fragment's depth is clamped instead, draw.py).
 Pixels are visited only inside ``rect``, the viewport cut by the framebuffer and the
 scissor box (§14.9.2): clipping against the view volume (clip.py uses a guard band
 instead) would keep every fragment inside the viewport, so clamping each triangle's
@@ -80,7 +81,7 @@ _CULL_CODES = {None: 0, "back": 1, "front": 2}
 
 
 @njit
-def _setup_numba(position, tris, prim, vp, dr, rect, cull, cw):
+def _setup_numba(position, tris, prim, vp, dr, rect, cull, cw, clamp_later):
     n, m = len(position), len(tris)
     fx = np.empty(n, np.int64)
     fy = np.empty(n, np.int64)
@@ -89,7 +90,7 @@ def _setup_numba(position, tris, prim, vp, dr, rect, cull, cw):
     ok = np.empty(n, np.bool_)
     half_w, half_h = 0.5 * vp[2], 0.5 * vp[3]
     half_d, mid_d = 0.5 * (dr[1] - dr[0]), 0.5 * (dr[0] + dr[1])
-    z_lo, z_hi = min(dr[0], dr[1]), max(dr[0], dr[1])
+    z_lo, z_hi = (-np.inf, np.inf) if clamp_later else (min(dr[0], dr[1]), max(dr[0], dr[1]))
     for v in range(n):
         w = position[v, 3]
         iw = 1.0 / w if w != 0.0 else np.copysign(np.inf, w)   # numpy's 1 / +-0
@@ -157,11 +158,13 @@ def _setup_numba(position, tris, prim, vp, dr, rect, cull, cw):
 @dataclass
 class Window:
     """Where a draw lands: viewport (x, y, W, H), depth range (n, f), the pixel rectangle
-    (x0, y0, x1, y1) inclusive it may touch, and whether front faces are clockwise."""
+    (x0, y0, x1, y1) inclusive it may touch, whether front faces are clockwise, and
+    GL_DEPTH_CLAMP (vertex depths are then not clamped: each fragment's is, draw.py)."""
     viewport: tuple
     depth_range: tuple
     rect: tuple
     clockwise: bool = False
+    depth_clamp: bool = False
 
     @classmethod
     def whole(cls, width: int, height: int) -> "Window":
@@ -179,7 +182,8 @@ def setup_triangles(position: np.ndarray, tris: np.ndarray, prim: np.ndarray,
                                        np.array(window.viewport, np.float64),
                                        np.array(window.depth_range, np.float64),
                                        np.array(window.rect, np.int64),
-                                       _CULL_CODES[cull_face], bool(window.clockwise)))
+                                       _CULL_CODES[cull_face], bool(window.clockwise),
+                                       bool(window.depth_clamp)))
     return setup_reference(position, tris, prim, window, cull_face)
 
 
@@ -192,7 +196,9 @@ def setup_reference(position: np.ndarray, tris: np.ndarray, prim: np.ndarray,
         inv_w = 1.0 / position[:, 3]
         xw = (position[:, 0] * inv_w + 1.0) * (0.5 * vw) + vx
         yw = (position[:, 1] * inv_w + 1.0) * (0.5 * vh) + vy
-        zw = np.clip(position[:, 2] * inv_w * (0.5 * (f - n)) + 0.5 * (n + f), min(n, f), max(n, f))
+        zw = position[:, 2] * inv_w * (0.5 * (f - n)) + 0.5 * (n + f)
+        if not window.depth_clamp:
+            zw = np.clip(zw, min(n, f), max(n, f))
         fx, fy = np.rint(xw * _ONE), np.rint(yw * _ONE)
     ok_vertex = np.isfinite(fx) & np.isfinite(fy) & np.isfinite(zw)
     fxi = np.where(ok_vertex, fx, 0).astype(np.int64)

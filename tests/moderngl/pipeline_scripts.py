@@ -342,3 +342,25 @@ def polygon_offset(mgl, ctx, seed, level=False):
     ctx.depth_func = "<"
     ctx.enable_only(mgl.NOTHING)
     return fbo.read(components=1, attachment=-1, dtype="f4")
+
+
+def depth_clamp(mgl, ctx, seed):
+    """Random triangles crossing the near and far planes drawn with depth_clamp_range
+    (GL_DEPTH_CLAMP and glDepthRange) into 24-bit depth, test LESS; colour and depth bytes."""
+    rng = np.random.default_rng(seed)
+    n = 3 * 12
+    w = rng.uniform(0.5, 2.0, (n, 1))
+    pos = np.concatenate([rng.uniform(-1.2, 1.2, (n, 2)), rng.uniform(-2.5, 2.5, (n, 1)), np.ones((n, 1))], 1) * w
+    data = np.concatenate([pos, rng.integers(0, 256, (n, 4)) / 255.0], 1).astype(np.float32)
+    prog = ctx.program(vertex_shader=FLAT_VS, fragment_shader=FLAT_FS)
+    vao = ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "4f 4f", "in_pos", "in_color")])
+    fbo = ctx.framebuffer(color_attachments=[ctx.texture((48, 40), 4)],
+                          depth_attachment=ctx.depth_renderbuffer((48, 40)))
+    fbo.use()
+    fbo.clear(depth=1.0)
+    ctx.enable_only(mgl.DEPTH_TEST)
+    ctx.depth_clamp_range = tuple(sorted(rng.uniform(0, 1, 2).round(3)))
+    vao.render(mgl.TRIANGLES)
+    ctx.depth_clamp_range = None
+    ctx.enable_only(mgl.NOTHING)
+    return fbo.read(components=4) + fbo.read(components=1, attachment=-1, dtype="f4")

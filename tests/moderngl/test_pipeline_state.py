@@ -160,3 +160,17 @@ def test_polygon_offset_units_are_exact(gl, seed):
     """Constant-depth triangles (no slope term): the units * r offset, identical."""
     expected, got = _run(gl, scripts.polygon_offset, seed, True)
     assert got == expected
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_depth_clamp_matches_llvmpipe(gl, seed):
+    """depth_clamp_range (GL_DEPTH_CLAMP) on triangles crossing the near and far planes:
+    >= 99.9 % of pixels identical in colour (no near/far clipping, the clamped depths
+    deciding the test), depth within 1e-3 where they are (float32 planes in llvmpipe)."""
+    expected, got = _run(gl, scripts.depth_clamp, seed)
+    n = 48 * 40 * 4
+    ca, cb = (np.frombuffer(x[:n], np.uint8).reshape(40, 48, 4) for x in (expected, got))
+    da, db = (np.frombuffer(x[n:], np.float32).reshape(40, 48) for x in (expected, got))
+    same = (ca == cb).all(-1)
+    assert same.mean() >= 0.999
+    assert np.abs(da - db)[same].max() <= 1e-3

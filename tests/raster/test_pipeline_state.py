@@ -154,6 +154,7 @@ def stateful_scenes(draw):
     options = {"mode": draw(st.sampled_from([sg.TRIANGLES, sg.TRIANGLE_STRIP, sg.TRIANGLE_FAN, sg.POINTS])),
                "point_size": float(rng.uniform(1, 9)),
                "polygon_offset": draw(st.sampled_from([None, (1.5, -3.0), (-1.0, 8.0)])),
+               "depth_clamp": draw(st.booleans()),
                "front_face": draw(st.sampled_from(["ccw", "cw"])),
                "cull_face": draw(st.sampled_from([None, "back", "front"])),
                "depth_test": draw(st.booleans()),

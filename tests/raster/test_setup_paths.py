@@ -24,7 +24,8 @@ def _random_window(rng, width, height):
     x0, y0 = max(vx, 0) + int(rng.integers(0, 4)), max(vy, 0) + int(rng.integers(0, 4))
     rect = (x0, y0, min(vx + vw, width) - 1 - int(rng.integers(0, 4)),
             min(vy + vh, height) - 1 - int(rng.integers(0, 4)))
-    return setup.Window((vx, vy, vw, vh), tuple(rng.uniform(0, 1, 2)), rect, bool(rng.random() < 0.5))
+    return setup.Window((vx, vy, vw, vh), tuple(rng.uniform(0, 1, 2)), rect, bool(rng.random() < 0.5),
+                        bool(rng.random() < 0.5))
 
 
 @pytest.mark.parametrize("seed", range(8))
@@ -52,9 +53,9 @@ def test_clip_classification_numba_equals_reference(seed):
     tris = rng.integers(0, 300, (500, 3)).astype(np.int64)
     smooth = rng.random((300, 2)).astype(np.float32)
     with use_backend("numba"):
-        fast = clip.clip_triangles(pos, smooth, tris)
+        fast = clip.clip_triangles(pos, smooth, tris, depth_clamp=seed % 2 == 1)
     with use_backend("numpy"):
-        ref = clip.clip_triangles(pos, smooth, tris)
+        ref = clip.clip_triangles(pos, smooth, tris, depth_clamp=seed % 2 == 1)
     for name in ("position", "smooth", "tris", "prim"):
         np.testing.assert_array_equal(getattr(fast, name), getattr(ref, name), err_msg=name)
 
