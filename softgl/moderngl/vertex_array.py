@@ -29,7 +29,7 @@ _INDEX = {1: np.uint8, 2: np.uint16, 4: np.uint32}
 _CURRENT = {"float": np.float32, "double": np.float64, "int": np.int32, "uint": np.uint32, "bool": np.int32}
 
 
-_MODES = (POINTS, TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN)
+_MODES = (POINTS, LINES, LINE_LOOP, LINE_STRIP, TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN)
 
 
 class VertexArray:
@@ -101,7 +101,7 @@ class VertexArray:
         mode = self.mode if mode is None else mode
         if mode not in _MODES:
             raise NotImplementedError(f"softgl.moderngl: primitive mode {MODE_NAMES.get(mode, hex(mode))} "
-                                      f"(softgl rasterizes POINTS, TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN)")
+                                      f"(softgl rasterizes points, lines and triangles, no adjacency or patches)")
         instances = self.instances if instances < 0 else instances
         ids = self._ids(vertices, first)
         if self.program.is_transform:
@@ -112,7 +112,7 @@ class VertexArray:
         if self.index_buffer is None:
             restart = None
         used = ids if restart is None else ids[ids != restart]
-        if len(used) < (1 if mode == POINTS else 3) or instances == 0:
+        if len(used) < {POINTS: 1, LINES: 2, LINE_LOOP: 2, LINE_STRIP: 2}.get(mode, 3) or instances == 0:
             return
         arrays, nv = self._fetch(instances, int(used.max()) + 1)
         if used.max() >= nv:

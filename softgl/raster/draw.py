@@ -51,11 +51,13 @@ from .depth import depth_func_code, stored_depth_array
 from .fragments import Quads, build_fragments, interpolate_numba, interpolate_reference
 from .framebuffer import MAX_SIZE, Framebuffer
 from .program import Program
+from .lines import expand_lines, segments
 from .points import expand_points, point_sizes
 from .setup import Window, setup_triangles
 from .setup import polygon_offset as offset_triangles
-from .state import (CCW, CW, FRONT_FACES, FUNC_ADD, LAST_VERTEX_CONVENTION, MODES, POINTS,
-                    TRIANGLES, blend_state, gl_enum, rectangle)
+from .state import (CCW, CW, FIRST_VERTEX_CONVENTION, FRONT_FACES, FUNC_ADD, LAST_VERTEX_CONVENTION,
+                    LINE_LOOP, LINE_STRIP, LINES, MODES, POINTS, PROVOKING, TRIANGLES, blend_state,
+                    gl_enum, rectangle)
 from .state import color_mask as color_mask_of
 from .state import depth_range as depth_range_of
 from .vertex_stage import run_vertex_stage
@@ -216,7 +218,8 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
             src_alpha, dst_alpha) factors (§17.3.6, Table 17.2).
         clip_distances: the enabled user clip planes i (GL_CLIP_DISTANCEi, §13.7.1): a point
             is drawn where every enabled ``gl_ClipDistance[i]`` the vertex shader writes is >= 0.
-        mode: TRIANGLES (default), TRIANGLE_STRIP, TRIANGLE_FAN or POINTS (§10.1; points.py).
+        mode: TRIANGLES (default), TRIANGLE_STRIP, TRIANGLE_FAN, POINTS (points.py), LINES,
+            LINE_STRIP or LINE_LOOP (width 1, lines.py) (§10.1).
         instances: glDrawArraysInstanced's instance count; the vertex shader sees
             ``v.gl_InstanceID`` and ``v.gl_VertexID`` (n * instances,) int32.
         divisors: attribute name -> glVertexAttribDivisor (>= 1): the attribute is per
@@ -254,8 +257,11 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
     bstate, bcolor = blend_state(blend, blend_equation, blend_color)
     out = ColorWrite(bstate, bcolor, color_mask_of(color_mask), fb.format_code)
     points = gl_enum("mode", mode, MODES) == POINTS
+    lines = gl_enum("mode", mode, MODES) in (LINES, LINE_STRIP, LINE_LOOP)
+    # a line's parallelogram reaches up to half a pixel past its clipped ends, its depth
+    # extrapolated there: not clipped again, each fragment's depth clamped (as llvmpipe)
     window = replace(_window(fb, viewport, depth_range, scissor, front_face, points),
-                     depth_clamp=bool(depth_clamp))
+                     depth_clamp=bool(depth_clamp) or lines)
     raster, interpolate = _BACKENDS[current_backend()]
     u = SimpleNamespace(**(uniforms or {}))
 
@@ -270,21 +276,32 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         primitive_ids = (drawn % max(len(one), 1)).astype(np.int32)
         distances = vout.clip_distance
         window, cull_face = replace(window, clockwise=False), None     # points face the front
+    elif lines:
+        one = segments(indices, n, gl_enum("mode", mode, MODES), restart_index)
+        segs = (one[None] + copies[:, None, None]).reshape(-1, 2)
+        first = gl_enum("provoking_vertex", provoking_vertex, PROVOKING) == FIRST_VERTEX_CONVENTION
+        vout, orig_tris, drawn = expand_lines(vout, segs, segs[:, 0 if first else 1], window.viewport,
+                                              distances, bool(depth_clamp))
+        primitive_ids = (drawn % max(len(one), 1)).astype(np.int32)
+        distances = vout.clip_distance
+        window, cull_face = replace(window, clockwise=False), None      # lines face the front
     else:
         one = assemble(indices, n, mode, provoking_vertex, restart_index)
         orig_tris = one if len(copies) == 1 else (one[None] + copies[:, None, None]).reshape(-1, 3)
         primitive_ids = (np.arange(len(orig_tris)) % max(len(one), 1)).astype(np.int32)
-    clipped = clip_triangles(vout.position, vout.smooth, orig_tris, distances, bool(depth_clamp))
+    clipped = clip_triangles(vout.position, vout.smooth, orig_tris, distances, window.depth_clamp)
     if window.rect[0] > window.rect[2] or window.rect[1] > window.rect[3]:
         return                             # nothing of the viewport (or scissor box) is on fb
     tri = setup_triangles(clipped.position, clipped.tris, clipped.prim, window, cull_face)
     if len(tri) == 0:
         return
-    if polygon_offset is not None and not points:
+    if lines:
+        tri.front[:] = True
+    if polygon_offset is not None and not (points or lines):
         factor, units = _offset(polygon_offset)
         offset_triangles(tri, factor, units, fb.depth_code)
     test = bool(depth_test)
-    zclamp = (min(window.depth_range), max(window.depth_range)) if depth_clamp else None
+    zclamp = (min(window.depth_range), max(window.depth_range)) if window.depth_clamp else None
     if test and out.bstate[0] == 0 and not program.discard and not program.writes_depth:
         quads = raster.visible_quads(tri, fb.depth, code, bool(depth_write), fb.depth_code, zclamp)
         test = False                       # already resolved: each record writes what it won

@@ -207,7 +207,8 @@ class Runner:
 
     def draw_arrays(self, mode, first, count):
         """[vertex data]: a header of name/type/components columns, then one vertex a row."""
-        if mode not in ("GL_POINTS", "GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS"):
+        if mode not in ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES",
+                        "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS"):
             raise Skip(f"primitive {mode}")
         if not self.t.vertex_data:                 # attribute-less: gl_VertexID alone
             self.draw_primitives(mode, {"_count": np.zeros((count, 1), np.float32)})

@@ -364,3 +364,30 @@ def depth_clamp(mgl, ctx, seed):
     ctx.depth_clamp_range = None
     ctx.enable_only(mgl.NOTHING)
     return fbo.read(components=4) + fbo.read(components=1, attachment=-1, dtype="f4")
+
+
+LINE_FS = """#version 330
+smooth in vec4 v_smooth;
+out vec4 color;
+void main() { color = v_smooth; }
+"""
+
+
+def random_lines(mgl, ctx, seed, mode="LINES"):
+    """Random segments under perspective (some crossing the near plane, some endpoints on
+    pixel centres or diamond corners) into RGBA32F; smooth varyings."""
+    rng = np.random.default_rng(seed)
+    n = 30
+    w = rng.uniform(0.5, 2.0, (n, 1))
+    ndc = rng.uniform(-1.1, 1.1, (n, 2))
+    snap = rng.random(n) < 0.3                  # on the half-pixel lattice
+    ndc[snap] = np.round((ndc[snap] + 1) * [26, 20]) / [26, 20] - 1
+    pos = np.concatenate([ndc, rng.uniform(-1.2, 0.9, (n, 1)), np.ones((n, 1))], 1) * w
+    data = np.concatenate([pos, rng.random((n, 4))], 1).astype(np.float32)
+    prog = ctx.program(vertex_shader=QUALIFIERS_VS, fragment_shader=LINE_FS)
+    vao = ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "4f 4f", "in_pos", "in_value")])
+    fbo = ctx.framebuffer(color_attachments=[ctx.texture((52, 40), 4, dtype="f4")])
+    fbo.use()
+    fbo.clear(-1.0, -1.0, -1.0, -1.0)
+    vao.render(getattr(mgl, mode))
+    return fbo.read(components=4, dtype="f4")

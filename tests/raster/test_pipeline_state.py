@@ -115,6 +115,16 @@ def test_assembly_follows_gl_tables(mode, provoking, expected):
     np.testing.assert_array_equal(assemble(None, 6, mode, provoking), expected)
 
 
+def test_line_segments_follow_gl():
+    from softgl.raster.lines import segments
+    r = 99
+    idx = np.array([0, 1, 2, 3, 4, r, 5, 6, 7])
+    np.testing.assert_array_equal(segments(idx, 8, sg.LINES, r), [[0, 1], [2, 3], [5, 6]])
+    np.testing.assert_array_equal(segments(idx, 8, sg.LINE_STRIP, r),
+                                  [[0, 1], [1, 2], [2, 3], [3, 4], [5, 6], [6, 7]])
+    np.testing.assert_array_equal(segments(None, 3, sg.LINE_LOOP), [[0, 1], [1, 2], [2, 0]])
+
+
 def test_primitive_restart_starts_new_strips():
     r = 0xFFFF
     tris = assemble(np.array([0, 1, 2, 3, r, r, 4, 5, 6, r, 7, 8]), 9, "triangle_strip", None, r)
@@ -151,7 +161,8 @@ def stateful_scenes(draw):
     w = rng.uniform(0.3, 2.0, (n, 1))
     pos = np.concatenate([rng.uniform(-1.3, 1.3, (n, 2)) * w, rng.uniform(-1.2, 1.2, (n, 1)) * w, w], 1)
     color = rng.uniform(-0.2, 1.2, (n, 4)).astype(np.float32)
-    options = {"mode": draw(st.sampled_from([sg.TRIANGLES, sg.TRIANGLE_STRIP, sg.TRIANGLE_FAN, sg.POINTS])),
+    options = {"mode": draw(st.sampled_from([sg.TRIANGLES, sg.TRIANGLE_STRIP, sg.TRIANGLE_FAN, sg.POINTS,
+                                             sg.LINES, sg.LINE_STRIP, sg.LINE_LOOP])),
                "point_size": float(rng.uniform(1, 9)),
                "polygon_offset": draw(st.sampled_from([None, (1.5, -3.0), (-1.0, 8.0)])),
                "depth_clamp": draw(st.booleans()),
@@ -215,7 +226,7 @@ def test_colour_mask_and_min_max_equations(backend):
 
 
 @pytest.mark.parametrize("options, match", [
-    ({"mode": sg.LINES}, "mode"), ({"mode": "quads"}, "mode"),
+    ({"mode": 0x000A}, "mode"), ({"mode": "quads"}, "mode"),
     ({"mode": sg.POINTS, "point_size": 0}, "point_size"),
     ({"blend": ("one", "two")}, "blend"), ({"blend": (1, 1, 1)}, "blend"),
     ({"blend": "alpha", "blend_equation": "plus"}, "blend_equation"),
