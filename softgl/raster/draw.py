@@ -54,6 +54,7 @@ from .program import Program
 from .lines import expand_lines, segments
 from .points import expand_points, point_sizes
 from .setup import Window, setup_triangles
+from .stencil import stencil_state
 from .setup import polygon_offset as offset_triangles
 from .state import (CCW, CW, FIRST_VERTEX_CONVENTION, FRONT_FACES, FUNC_ADD, LAST_VERTEX_CONVENTION,
                     LINE_LOOP, LINE_STRIP, LINES, MODES, POINTS, PROVOKING, TRIANGLES, blend_state,
@@ -141,18 +142,20 @@ def _shade(program, tri, quads: Quads, vout, clipped, orig_tris, uniforms, inter
     return colours, np.concatenate([p[1] for p in parts]), np.concatenate([p[2] for p in parts])
 
 
-def _resolve_all(raster, quads, z, colours, keep, fb, test, code, write, out) -> None:
+def _resolve_all(raster, quads, z, colours, keep, fb, test, code, write, out, sstate, facing) -> None:
     """Per-fragment operations into every colour attachment an output writes (§17.4.1).
-    Each attachment's pass starts from the same depth buffer, so the depth test decides
-    alike for all; only the last pass updates ``fb.depth``."""
+    Each attachment's pass starts from the same depth and stencil buffers, so the tests
+    decide alike for all; only the last pass updates ``fb.depth`` and ``fb.stencil``."""
     targets = [(c, color, fmt, out.cmask) for c, color, fmt in zip(colours, fb.colors, fb.format_codes)
                if c is not None]
     if not targets:                        # no colour written: the depth test and writes only
         targets = [(np.zeros((len(z), 4), np.float32), fb.color, out.fmt, np.zeros(4, bool))]
     for i, (src, color, fmt, cmask) in enumerate(targets):
-        depth = fb.depth if i == len(targets) - 1 or not test else fb.depth.copy()
+        last = i == len(targets) - 1
+        depth = fb.depth if last or not test else fb.depth.copy()
+        stencil = None if sstate is None else fb.stencil if last else fb.stencil.copy()
         raster.resolve(quads, z, src, keep, color, depth, test, code, write,
-                       ColorWrite(out.bstate, out.bcolor, cmask, fmt))
+                       ColorWrite(out.bstate, out.bcolor, cmask, fmt), stencil, sstate, facing)
 
 
 def _enabled_distances(written: np.ndarray, enabled) -> np.ndarray:
@@ -197,7 +200,9 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
          front_face=CCW, viewport=None, depth_range=(0.0, 1.0), scissor=None,
          color_mask=(True, True, True, True), blend_equation=FUNC_ADD,
          blend_color=(0.0, 0.0, 0.0, 0.0), point_size=1.0, program_point_size: bool = False,
-         polygon_offset=None, depth_clamp: bool = False) -> None:
+         polygon_offset=None, depth_clamp: bool = False, stencil_test: bool = False,
+         stencil_func=("always", 0, 0xFF), stencil_op=("keep", "keep", "keep"),
+         stencil_write_mask=0xFF) -> None:
     """Draw triangles into ``fb`` (see API.md; GL's names for every state).
 
     Args:
@@ -245,6 +250,9 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
             units) for triangles (§14.6.5; setup.polygon_offset).
         depth_clamp: GL_DEPTH_CLAMP (§13.7): no clipping at the near and far planes; each
             fragment's depth is clamped to the depth range instead (before the test).
+        stencil_test: GL_STENCIL_TEST (§17.3.3) on ``fb.stencil``, with glStencilFunc's
+            (func, ref, mask), glStencilOp's (sfail, dpfail, dppass) and glStencilMask,
+            each for both faces or a (front, back) pair (stencil.py).
     """
     if not isinstance(fb, Framebuffer):
         raise TypeError(f"fb: expected a Framebuffer, got {type(fb).__name__}")
@@ -302,7 +310,12 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         offset_triangles(tri, factor, units, fb.depth_code)
     test = bool(depth_test)
     zclamp = (min(window.depth_range), max(window.depth_range)) if window.depth_clamp else None
-    if test and out.bstate[0] == 0 and not program.discard and not program.writes_depth:
+    sstate = None
+    if stencil_test:
+        if fb.stencil is None:
+            raise ValueError("stencil_test: the framebuffer has no stencil buffer (Framebuffer(..., stencil=True))")
+        sstate = stencil_state(stencil_func, stencil_op, stencil_write_mask)
+    if test and out.bstate[0] == 0 and not program.discard and not program.writes_depth and sstate is None:
         quads = raster.visible_quads(tri, fb.depth, code, bool(depth_write), fb.depth_code, zclamp)
         test = False                       # already resolved: each record writes what it won
     else:
@@ -314,4 +327,5 @@ def draw(fb: Framebuffer, program: Program, attributes: dict, indices=None, unif
         z = np.clip(z, np.float32(zclamp[0]), np.float32(zclamp[1]))
     if test and fb.depth_code:
         z = stored_depth_array(fb.depth_code, z)
-    _resolve_all(raster, quads, z, colours, keep, fb, test, code, bool(depth_write), out)
+    _resolve_all(raster, quads, z, colours, keep, fb, test, code, bool(depth_write), out, sstate,
+                 None if sstate is None else np.ascontiguousarray(tri.front[quads.tri]))

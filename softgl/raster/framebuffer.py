@@ -41,7 +41,8 @@ class Framebuffer:
 
     ``color_format``: RGBA32F (default; not clamped, §17.3.6), RGBA16F or RGBA8 (GL enums
     or "rgba32f", "rgba16f", "rgba8"). ``depth_format``: DEPTH_COMPONENT32F (default) or
-    DEPTH_COMPONENT24 ("depth32f", "depth24"; depth.py).
+    DEPTH_COMPONENT24 ("depth32f", "depth24"; depth.py). ``stencil``: an 8-bit stencil
+    buffer, ``fb.stencil`` (height, width) uint8 (stencil.py).
 
     A sequence of formats makes one colour attachment per format (multiple render targets,
     GL 4.6 §9.2, §17.4.1), output i of the fragment shader going to attachment i.
@@ -52,7 +53,8 @@ class Framebuffer:
         depth: (height, width) float32 window depth in [0, 1].
     """
 
-    def __init__(self, width: int, height: int, *, color_format=RGBA32F, depth_format=DEPTH_COMPONENT32F):
+    def __init__(self, width: int, height: int, *, color_format=RGBA32F, depth_format=DEPTH_COMPONENT32F,
+                 stencil: bool = False):
         self.width = _size("width", width)
         self.height = _size("height", height)
         formats = color_format if isinstance(color_format, (tuple, list)) else (color_format,)
@@ -66,9 +68,11 @@ class Framebuffer:
         self.colors = [np.zeros((self.height, self.width, 4), np.float32) for _ in formats]
         self.color = self.colors[0]
         self.depth = np.ones((self.height, self.width), np.float32)
+        self.stencil = np.zeros((self.height, self.width), np.uint8) if stencil else None
 
-    def clear(self, color=(0.0, 0.0, 0.0, 0.0), depth: float = 1.0) -> None:
-        """Fill every colour buffer with ``color`` (4 floats) and the depth buffer with ``depth``."""
+    def clear(self, color=(0.0, 0.0, 0.0, 0.0), depth: float = 1.0, stencil: int = 0) -> None:
+        """Fill every colour buffer with ``color`` (4 floats), the depth buffer with ``depth``
+        and the stencil buffer (if any) with ``stencil`` (its low 8 bits)."""
         c = np.asarray(color, np.float32)
         if c.shape != (4,):
             raise ValueError(f"color: expected 4 floats (RGBA), got shape {c.shape}")
@@ -82,6 +86,8 @@ class Framebuffer:
             image[0] = stored              # one row, then whole rows: fast wide copies
             image[1:] = image[0]
         self.depth.fill(stored_depth_array(self.depth_code, np.float32([depth]))[0])
+        if self.stencil is not None:
+            self.stencil.fill(int(stencil) & 255)
 
     def save(self, path) -> None:
         """Write the colour buffer to an image file (PNG, JPEG, EXR, ...; see :func:`softgl.io.write_image`)."""

@@ -18,6 +18,7 @@ import numpy as np
 from ..numba_config import njit, njit_parallel, prange
 from .blend import ColorWrite, write_pixel
 from .depth import depth_pass, stored_depth
+from .stencil import op_value
 from .fragments import Quads
 from .setup import Triangles
 
@@ -253,7 +254,8 @@ def _resolve_replace(tile_start, qx, qy, qmask, src, color):
 
 @njit_parallel
 def _resolve(tile_start, qx, qy, qmask, z, src, keep, color, depth, test, code, write,
-             bstate, bcolor, cmask, fmt):
+             bstate, bcolor, cmask, fmt, stencil, sstate, facing):
+    sten = len(sstate) > 0
     for k in prange(len(tile_start) - 1):
         for r in range(tile_start[k], tile_start[k + 1]):
             for j in range(4):
@@ -261,18 +263,30 @@ def _resolve(tile_start, qx, qy, qmask, z, src, keep, color, depth, test, code, 
                 if not (qmask[r] >> j) & 1 or not keep[f]:
                     continue
                 x, y = qx[r] + (j & 1), qy[r] + (j >> 1)
-                if test:
-                    if not depth_pass(code, z[f], depth[y, x]):
+                if sten:
+                    st = sstate[0] if facing[r] else sstate[1]
+                    s = np.int64(stencil[y, x])
+                    if not depth_pass(st[0], st[1] & st[2], s & st[2]):
+                        stencil[y, x] = op_value(st[3], s, st[1], st[6])
                         continue
-                    if write:
-                        depth[y, x] = z[f]
+                    if test and not depth_pass(code, z[f], depth[y, x]):
+                        stencil[y, x] = op_value(st[4], s, st[1], st[6])
+                        continue
+                    stencil[y, x] = op_value(st[5], s, st[1], st[6])
+                elif test and not depth_pass(code, z[f], depth[y, x]):
+                    continue
+                if test and write:
+                    depth[y, x] = z[f]
                 write_pixel(bstate, bcolor, cmask, fmt, color, y, x, src, f)
 
 
-def resolve(quads: Quads, z, src, keep, color, depth, test, code, write, out: ColorWrite) -> None:
+def resolve(quads: Quads, z, src, keep, color, depth, test, code, write, out: ColorWrite,
+            stencil=None, sstate=None, facing=None) -> None:
     """Per-fragment operations; see rasterize_reference.resolve (records must be tile-major)."""
-    if not test and out.replaces and keep.all():
+    if not test and out.replaces and keep.all() and sstate is None:
         _resolve_replace(quads.tile_start, quads.qx, quads.qy, quads.mask, src, color)
         return
+    if sstate is None:
+        stencil, sstate, facing = np.zeros((1, 1), np.uint8), np.zeros((0, 7), np.int64), np.zeros(1, bool)
     _resolve(quads.tile_start, quads.qx, quads.qy, quads.mask, z, src, keep, color, depth,
-             test, code, write, out.bstate, out.bcolor, out.cmask, out.fmt)
+             test, code, write, out.bstate, out.bcolor, out.cmask, out.fmt, stencil, sstate, facing)

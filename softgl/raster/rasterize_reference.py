@@ -15,6 +15,7 @@ import numpy as np
 
 from .blend import ColorWrite, write_array
 from .depth import depth_pass_array, stored_depth_array
+from .stencil import stencil_array
 from .fragments import Quads
 from .setup import Triangles, depth_from_edges, edge_values
 
@@ -99,21 +100,28 @@ def winner_quads(winner: np.ndarray) -> Quads:
 
 def resolve(quads: Quads, z: np.ndarray, src: np.ndarray, keep: np.ndarray,
             color: np.ndarray, depth: np.ndarray, test: bool, code: int, write: bool,
-            out: ColorWrite) -> None:
-    """Per-fragment operations (§17.3) on the written, kept fragments, in primitive order.
+            out: ColorWrite, stencil=None, sstate=None, facing=None) -> None:
+    """Per-fragment operations (§17.3) on the written, kept fragments, in primitive order:
+    the stencil test and its updates (``sstate`` (2, 7), stencil.py; ``facing`` (r,) bool
+    per record), the depth test and writes, then blending, mask and format.
 
     z (4r,) float32 window depth; src (4r, 4) float32 shader colours; keep (4r,) bool
-    (not discarded). Updates ``color`` (H, W, 4) and ``depth`` (H, W) in place.
+    (not discarded). Updates ``color`` (H, W, 4), ``depth`` (H, W) and ``stencil`` in place.
     """
     x, y, writes = quads.fragment_pixels()
     live = np.flatnonzero(writes & keep)
     x, y = x[live], y[live]
     for f in _layers(x, y, depth.shape[1]):
         k = live[f]
-        if test:
+        if sstate is not None:
+            st = sstate[np.where(facing[k // 4], 0, 1)]              # (n, 7) per fragment
+            deep = depth_pass_array(code, z[k], depth[y[f], x[f]]) if test else np.ones(len(k), bool)
+            passed, stencil[y[f], x[f]] = stencil_array(st, stencil[y[f], x[f]].astype(np.int64), deep)
+            f, k = f[passed], k[passed]
+        elif test:
             passed = depth_pass_array(code, z[k], depth[y[f], x[f]])
             f, k = f[passed], k[passed]
-            if write:
-                depth[y[f], x[f]] = z[k]
+        if test and write:
+            depth[y[f], x[f]] = z[k]
         color[y[f], x[f]] = write_array(out.bstate, out.bcolor, out.cmask, out.fmt, src[k],
                                         color[y[f], x[f]])

@@ -114,8 +114,10 @@ def test_uniform_array_elements_and_draw_arrays():
     sgl.glDrawArrays(sgl.GL_TRIANGLES, 0, 3)
     assert sgl.glReadPixels(3, 3, 1, 1, sgl.GL_RGBA, sgl.GL_UNSIGNED_BYTE) == bytes([0, 255, 0, 255])
     assert sgl.glGetError() == sgl.GL_NO_ERROR
-    with pytest.raises(NotImplementedError, match="POINTS"):
-        sgl.glDrawArrays(sgl.GL_POINTS, 0, 3)
+    sgl.glDrawArrays(sgl.GL_POINTS, 0, 3)
+    assert sgl.glGetError() == sgl.GL_NO_ERROR
+    with pytest.raises(NotImplementedError, match="LINES_ADJACENCY"):
+        sgl.glDrawArrays(0x000A, 0, 3)
 
 
 def test_sub_images_and_deletes():
