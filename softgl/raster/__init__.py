@@ -8,6 +8,7 @@ from .depth import (ALWAYS, DEPTH_COMPONENT24, DEPTH_COMPONENT32F, DEPTH_FUNCS, 
 from .draw import draw
 from .framebuffer import RGBA8, RGBA16F, RGBA32F, Framebuffer
 from .program import Program
+from .stencil import DECR, DECR_WRAP, INCR, INCR_WRAP, INVERT, KEEP, REPLACE
 from .state import (CCW, CONSTANT_ALPHA, CONSTANT_COLOR, CW, DST_ALPHA, DST_COLOR,
                     FIRST_VERTEX_CONVENTION, FUNC_ADD, FUNC_REVERSE_SUBTRACT, FUNC_SUBTRACT,
                     LAST_VERTEX_CONVENTION, LINE_LOOP, LINE_STRIP, LINES, MAX, MIN, ONE,
@@ -25,4 +26,4 @@ __all__ = ["Framebuffer", "Program", "draw", "BLEND_MODES", "DEPTH_FUNCS",
            "DST_ALPHA", "ONE_MINUS_DST_ALPHA", "DST_COLOR", "ONE_MINUS_DST_COLOR",
            "SRC_ALPHA_SATURATE", "CONSTANT_COLOR", "ONE_MINUS_CONSTANT_COLOR", "CONSTANT_ALPHA",
            "ONE_MINUS_CONSTANT_ALPHA", "FUNC_ADD", "FUNC_SUBTRACT", "FUNC_REVERSE_SUBTRACT",
-           "MIN", "MAX"]
+           "MIN", "MAX", "KEEP", "REPLACE", "INCR", "DECR", "INVERT", "INCR_WRAP", "DECR_WRAP"]
