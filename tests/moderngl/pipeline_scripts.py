@@ -41,15 +41,19 @@ MODES = ("TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN")
 DEPTH_FUNCS = ("<", "<=", ">", ">=", "==", "!=", "1")
 
 
-@functools.lru_cache(maxsize=1)
-def _gl_calls():
-    """glBlendColor and glDepthRange on the current (llvmpipe) context: moderngl wraps neither."""
+@functools.lru_cache(maxsize=None)
+def gl_function(name: str, *argtypes):
+    """A GL entry point moderngl does not wrap, on the current (llvmpipe) context."""
     egl = ctypes.CDLL(ctypes.util.find_library("EGL"))
     egl.eglGetProcAddress.restype = ctypes.c_void_p
     egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+    return ctypes.CFUNCTYPE(None, *argtypes)(egl.eglGetProcAddress(name.encode()))
+
+
+def _gl_calls():
+    """glBlendColor and glDepthRange: moderngl wraps neither."""
     f, d = ctypes.c_float, ctypes.c_double
-    return (ctypes.CFUNCTYPE(None, f, f, f, f)(egl.eglGetProcAddress(b"glBlendColor")),
-            ctypes.CFUNCTYPE(None, d, d)(egl.eglGetProcAddress(b"glDepthRange")))
+    return gl_function("glBlendColor", f, f, f, f), gl_function("glDepthRange", d, d)
 
 
 def _blend_color_and_depth_range(mgl, ctx, rgba, near_far):
@@ -318,6 +322,19 @@ def random_points(mgl, ctx, seed, program_size=True):
     return fbo.read(components=4, dtype="f4")
 
 
+def _flat_depth_target(mgl, ctx, data):
+    """The flat-colour program over ``data`` (n, 8) (position, colour) and a cleared 48 x 40
+    RGBA8 + 24-bit depth framebuffer, bound, the depth test on."""
+    prog = ctx.program(vertex_shader=FLAT_VS, fragment_shader=FLAT_FS)
+    vao = ctx.vertex_array(prog, [(ctx.buffer(data.astype(np.float32).tobytes()), "4f 4f", "in_pos", "in_color")])
+    fbo = ctx.framebuffer(color_attachments=[ctx.texture((48, 40), 4)],
+                          depth_attachment=ctx.depth_renderbuffer((48, 40)))
+    fbo.use()
+    fbo.clear(depth=1.0)
+    ctx.enable_only(mgl.DEPTH_TEST)
+    return vao, fbo
+
+
 def polygon_offset(mgl, ctx, seed, level=False):
     """Random tilted (or, ``level``, constant-depth) triangles drawn with
     glPolygonOffset(factor, units) into a cleared 24-bit depth buffer (depth test
@@ -327,14 +344,7 @@ def polygon_offset(mgl, ctx, seed, level=False):
     pos = np.concatenate([rng.uniform(-1.2, 1.2, (n, 2)), rng.uniform(-0.6, 0.6, (n, 1)), np.ones((n, 1))], 1)
     if level:
         pos[:, 2] = np.repeat(np.round(pos[::3, 2] * 64) / 64, 3)
-    data = np.concatenate([pos, np.ones((n, 4))], 1).astype(np.float32)
-    prog = ctx.program(vertex_shader=FLAT_VS, fragment_shader=FLAT_FS)
-    vao = ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "4f 4f", "in_pos", "in_color")])
-    fbo = ctx.framebuffer(color_attachments=[ctx.texture((48, 40), 4)],
-                          depth_attachment=ctx.depth_renderbuffer((48, 40)))
-    fbo.use()
-    fbo.clear(depth=1.0)
-    ctx.enable_only(mgl.DEPTH_TEST)
+    vao, fbo = _flat_depth_target(mgl, ctx, np.concatenate([pos, np.ones((n, 4))], 1))
     ctx.depth_func = "1"
     ctx.polygon_offset = (float(rng.uniform(-2, 2)), float(rng.integers(-40, 40)))
     vao.render(mgl.TRIANGLES)
@@ -351,14 +361,7 @@ def depth_clamp(mgl, ctx, seed):
     n = 3 * 12
     w = rng.uniform(0.5, 2.0, (n, 1))
     pos = np.concatenate([rng.uniform(-1.2, 1.2, (n, 2)), rng.uniform(-2.5, 2.5, (n, 1)), np.ones((n, 1))], 1) * w
-    data = np.concatenate([pos, rng.integers(0, 256, (n, 4)) / 255.0], 1).astype(np.float32)
-    prog = ctx.program(vertex_shader=FLAT_VS, fragment_shader=FLAT_FS)
-    vao = ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "4f 4f", "in_pos", "in_color")])
-    fbo = ctx.framebuffer(color_attachments=[ctx.texture((48, 40), 4)],
-                          depth_attachment=ctx.depth_renderbuffer((48, 40)))
-    fbo.use()
-    fbo.clear(depth=1.0)
-    ctx.enable_only(mgl.DEPTH_TEST)
+    vao, fbo = _flat_depth_target(mgl, ctx, np.concatenate([pos, rng.integers(0, 256, (n, 4)) / 255.0], 1))
     ctx.depth_clamp_range = tuple(sorted(rng.uniform(0, 1, 2).round(3)))
     vao.render(mgl.TRIANGLES)
     ctx.depth_clamp_range = None

@@ -3,31 +3,23 @@ its two paths against each other.
 
 Random triangles of both facings draw with random glStencilFuncSeparate /
 glStencilOpSeparate / glStencilMaskSeparate state over a random stencil buffer, the depth
-test on: stencil values and colours (flat, exact multiples of 1/255) are identical but for
+test on: stencil values and colours (flat, exact multiples of 1/255; back faces show
+them swizzled) are identical but for
 at most 3 pixels (measured: 6 of 8 scenes exact, the others 1-2 pixels, coverage ties of
 random slivers as in test_llvmpipe.py).
 """
 import ctypes
-import ctypes.util
 
 import numpy as np
 import pytest
 
 import softgl as sg
 from softgl.raster.stencil import OPS
+from tests.moderngl.pipeline_scripts import FLAT_FS as FS
+from tests.moderngl.pipeline_scripts import FLAT_VS as VS
+from tests.moderngl.pipeline_scripts import gl_function
 
 FUNCS = ("never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always")
-VS = """#version 330
-in vec4 in_pos;
-in vec4 in_color;
-flat out vec4 v_color;
-void main() { v_color = in_color; gl_Position = in_pos; }
-"""
-FS = """#version 330
-flat in vec4 v_color;
-out vec4 color;
-void main() { color = v_color; }
-"""
 W, H = 40, 32
 
 
@@ -48,22 +40,18 @@ def _scene(seed):
 
 
 def _gl():
-    egl = ctypes.CDLL(ctypes.util.find_library("EGL"))
-    egl.eglGetProcAddress.restype = ctypes.c_void_p
-    egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+    """The GL calls the stencil setup needs (moderngl wraps none of them)."""
     u, i = ctypes.c_uint, ctypes.c_int
-
-    def fn(name, *args):
-        return ctypes.CFUNCTYPE(None, *args)(egl.eglGetProcAddress(name))
-    return dict(gen=fn(b"glGenRenderbuffers", i, ctypes.POINTER(u)), bind=fn(b"glBindRenderbuffer", u, u),
-                storage=fn(b"glRenderbufferStorage", u, u, i, i),
-                attach=fn(b"glFramebufferRenderbuffer", u, u, u, u),
-                enable=fn(b"glEnable", u), disable=fn(b"glDisable", u),
-                func=fn(b"glStencilFuncSeparate", u, u, i, u), op=fn(b"glStencilOpSeparate", u, u, u, u),
-                mask=fn(b"glStencilMaskSeparate", u, u),
-                read=fn(b"glReadPixels", i, i, i, i, u, u, ctypes.c_void_p),
-                clear_depth=fn(b"glClearDepth", ctypes.c_double), clear=fn(b"glClear", u),
-                color_mask=fn(b"glColorMask", u, u, u, u), depth_mask=fn(b"glDepthMask", u))
+    calls = dict(gen=("glGenRenderbuffers", i, ctypes.POINTER(u)), bind=("glBindRenderbuffer", u, u),
+                 storage=("glRenderbufferStorage", u, u, i, i),
+                 attach=("glFramebufferRenderbuffer", u, u, u, u),
+                 enable=("glEnable", u), disable=("glDisable", u),
+                 func=("glStencilFuncSeparate", u, u, i, u), op=("glStencilOpSeparate", u, u, u, u),
+                 mask=("glStencilMaskSeparate", u, u),
+                 read=("glReadPixels", i, i, i, i, u, u, ctypes.c_void_p),
+                 clear_depth=("glClearDepth", ctypes.c_double), clear=("glClear", u),
+                 color_mask=("glColorMask", u, u, u, u), depth_mask=("glDepthMask", u))
+    return {k: gl_function(*v) for k, v in calls.items()}
 
 
 def _llvmpipe(gl, seed):
