@@ -50,9 +50,10 @@ def _triangle(ctx):
     return prog, ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "3f", "in_pos")])
 
 
-@pytest.mark.parametrize("mode, name", [(mgl.POINTS, "POINTS"), (mgl.LINES, "LINES"),
-                                        (mgl.LINE_STRIP, "LINE_STRIP")])
-def test_points_and_lines_are_not_implemented(ctx, mode, name):
+@pytest.mark.parametrize("mode, name", [(mgl.LINES_ADJACENCY, "LINES_ADJACENCY"),
+                                        (mgl.TRIANGLES_ADJACENCY, "TRIANGLES_ADJACENCY"),
+                                        (mgl.PATCHES, "PATCHES")])
+def test_adjacency_and_patches_are_not_implemented(ctx, mode, name):
     _, vao = _triangle(ctx)
     ctx.simple_framebuffer((4, 4)).use()
     with pytest.raises(NotImplementedError, match=name):
