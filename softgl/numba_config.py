@@ -19,9 +19,15 @@ from . import progress  # noqa: F401  registers the one-time notice when numba c
 #: Serial kernel: cached, no fast-math (GLSL float32 semantics need IEEE rounding and NaN).
 njit = numba.njit(cache=True, nogil=True, fastmath=False)
 
-#: Serial scalar function that divides as numpy does (x / 0 is inf or NaN, not an error),
-#: for helpers that softgl.compile's generated kernels (error_model="numpy") call too.
-njit_numpy_errors = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
+#: Scalar helper that divides as numpy does (x / 0 is inf or NaN, not an error), for the
+#: ones softgl.compile's generated kernels (error_model="numpy") call too; inlined into
+#: its callers, so a per-fragment helper costs no call.
+njit_numpy_errors = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy",
+                               inline="always")
+
+#: Serial function inlined into its callers (numba IR), so that constant arguments there
+#: fold its branches away: one body serves specialised kernels.
+njit_inline = numba.njit(cache=True, nogil=True, fastmath=False, inline="always")
 
 #: Parallel kernel: the same, spread over the numba thread pool with ``numba.prange``.
 njit_parallel = numba.njit(cache=True, nogil=True, fastmath=False, parallel=True)

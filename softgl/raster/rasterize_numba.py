@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..numba_config import njit, njit_parallel, prange
+from ..numba_config import njit, njit_inline, njit_parallel, prange
 from .blend import ColorWrite, write_pixel
 from .depth import depth_pass, stored_depth
 from .stencil import op_value
@@ -65,73 +65,104 @@ def _span(e, d, x0, lo, hi):
     return lo, hi
 
 
-@njit_parallel
-def _visible_records(start, items, edge, bias, zs, bbox, depth, winner, code, write, dfmt, zclamp,
-                     tile, ntx, rec_xy, rec_tri, count):
-    """The early depth pass and the winning-quad list, fused: each tile, still in cache,
-    runs the depth pass over its triangles in primitive order, then emits its winning
-    (quad, triangle) records into its own scratch rows (rec_xy: local qx | qy << 8 |
-    mask << 16; rec_tri), quad by quad, each quad's triangles in order of first pixel."""
+@njit_inline
+def _tile_depth_pass(k, start, items, edge, bias, zs, bbox, depth, winner, code, write, dfmt,
+                     clamp, zlo, zhi, tile, ntx):
+    """The early depth pass of tile k: its triangles in primitive order, row spans found
+    exactly; ``winner`` gets, per pixel, the last triangle to pass. Fragment depths are
+    clamped to [zlo, zhi] if ``clamp`` and stored as depth format code ``dfmt`` (constants
+    in the common kernel, so those branches fold away)."""
     height, width = depth.shape
-    for k in prange(len(start) - 1):
-        tx0, ty0 = (k % ntx) * tile, (k // ntx) * tile
-        tx1, ty1 = min(tx0 + tile, width), min(ty0 + tile, height)
-        for y in range(ty0, ty1):
-            for x in range(tx0, tx1):
-                winner[y, x] = -1
-        for n in range(start[k], start[k + 1]):
-            t = items[n]
-            x0, y0, x1, y1 = _clip_box(bbox, t, k, tile, ntx, width, height)
-            c0, c1, c2 = bias[t, 0] - 1, bias[t, 1] - 1, bias[t, 2] - 1
-            dx0, dx1, dx2 = edge[t, 0, 1], edge[t, 1, 1], edge[t, 2, 1]
-            z0, z1, z2 = zs[t, 0], zs[t, 1], zs[t, 2]
-            for y in range(y0, y1 + 1):
-                e0 = edge[t, 0, 0] + x0 * dx0 + y * edge[t, 0, 2]
-                e1 = edge[t, 1, 0] + x0 * dx1 + y * edge[t, 1, 2]
-                e2 = edge[t, 2, 0] + x0 * dx2 + y * edge[t, 2, 2]
-                # The covered span of this row, exactly: e_i + c_i + (x - x0) dx_i >= 0.
-                lo, hi = x0, x1
-                lo, hi = _span(e0 + c0, dx0, x0, lo, hi)
-                lo, hi = _span(e1 + c1, dx1, x0, lo, hi)
-                lo, hi = _span(e2 + c2, dx2, x0, lo, hi)
-                for x in range(lo, hi + 1):
-                    s = x - x0
-                    zf = np.float32(np.float64(e0 + s * dx0) * z0 + np.float64(e1 + s * dx1) * z1
-                                    + np.float64(e2 + s * dx2) * z2)
-                    if zclamp[0] <= zclamp[1]:                # GL_DEPTH_CLAMP
-                        zf = min(max(zf, zclamp[0]), zclamp[1])
+    tx0, ty0 = (k % ntx) * tile, (k // ntx) * tile
+    tx1, ty1 = min(tx0 + tile, width), min(ty0 + tile, height)
+    for y in range(ty0, ty1):
+        for x in range(tx0, tx1):
+            winner[y, x] = -1
+    for n in range(start[k], start[k + 1]):
+        t = items[n]
+        x0, y0, x1, y1 = _clip_box(bbox, t, k, tile, ntx, width, height)
+        c0, c1, c2 = bias[t, 0] - 1, bias[t, 1] - 1, bias[t, 2] - 1
+        dx0, dx1, dx2 = edge[t, 0, 1], edge[t, 1, 1], edge[t, 2, 1]
+        z0, z1, z2 = zs[t, 0], zs[t, 1], zs[t, 2]
+        for y in range(y0, y1 + 1):
+            e0 = edge[t, 0, 0] + x0 * dx0 + y * edge[t, 0, 2]
+            e1 = edge[t, 1, 0] + x0 * dx1 + y * edge[t, 1, 2]
+            e2 = edge[t, 2, 0] + x0 * dx2 + y * edge[t, 2, 2]
+            # The covered span of this row, exactly: e_i + c_i + (x - x0) dx_i >= 0.
+            lo, hi = x0, x1
+            lo, hi = _span(e0 + c0, dx0, x0, lo, hi)
+            lo, hi = _span(e1 + c1, dx1, x0, lo, hi)
+            lo, hi = _span(e2 + c2, dx2, x0, lo, hi)
+            for x in range(lo, hi + 1):
+                s = x - x0
+                zf = np.float32(np.float64(e0 + s * dx0) * z0 + np.float64(e1 + s * dx1) * z1
+                                + np.float64(e2 + s * dx2) * z2)
+                if clamp:                                 # GL_DEPTH_CLAMP
+                    zf = min(max(zf, zlo), zhi)
+                if dfmt:
                     zf = stored_depth(dfmt, zf)
-                    if depth_pass(code, zf, depth[y, x]):
-                        if write:
-                            depth[y, x] = zf
-                        winner[y, x] = t
-        r = 0
-        w = np.empty(4, np.int64)
-        for y in range(ty0, ty1, 2):
-            for x in range(tx0, tx1, 2):
-                for j in range(4):
-                    inside = x + (j & 1) < width and y + (j >> 1) < height
-                    w[j] = winner[y + (j >> 1), x + (j & 1)] if inside else -1
-                if w[0] == w[1] and w[0] == w[2] and w[0] == w[3]:     # the common case
-                    if w[0] >= 0:
-                        rec_xy[k, r] = (x - tx0) | ((y - ty0) << 8) | (15 << 16)
-                        rec_tri[k, r] = w[0]
-                        r += 1
-                    continue
-                for j in range(4):
-                    seen = w[j] < 0
-                    for i in range(j):
-                        seen = seen or w[i] == w[j]
-                    if seen:
-                        continue
-                    m = 0
-                    for i in range(j, 4):
-                        if w[i] == w[j]:
-                            m |= 1 << i
-                    rec_xy[k, r] = (x - tx0) | ((y - ty0) << 8) | (m << 16)
-                    rec_tri[k, r] = w[j]
+                if depth_pass(code, zf, depth[y, x]):
+                    if write:
+                        depth[y, x] = zf
+                    winner[y, x] = t
+
+
+@njit_inline
+def _tile_records(k, winner, tile, ntx, rec_xy, rec_tri):
+    """Tile k's winning (quad, triangle) records into its own scratch rows (rec_xy: local
+    qx | qy << 8 | mask << 16; rec_tri), quad by quad, each quad's triangles in order of
+    first pixel; returns how many."""
+    height, width = winner.shape
+    tx0, ty0 = (k % ntx) * tile, (k // ntx) * tile
+    tx1, ty1 = min(tx0 + tile, width), min(ty0 + tile, height)
+    r = 0
+    w = np.empty(4, np.int64)
+    for y in range(ty0, ty1, 2):
+        for x in range(tx0, tx1, 2):
+            for j in range(4):
+                inside = x + (j & 1) < width and y + (j >> 1) < height
+                w[j] = winner[y + (j >> 1), x + (j & 1)] if inside else -1
+            if w[0] == w[1] and w[0] == w[2] and w[0] == w[3]:     # the common case
+                if w[0] >= 0:
+                    rec_xy[k, r] = (x - tx0) | ((y - ty0) << 8) | (15 << 16)
+                    rec_tri[k, r] = w[0]
                     r += 1
-        count[k] = r
+                continue
+            for j in range(4):
+                seen = w[j] < 0
+                for i in range(j):
+                    seen = seen or w[i] == w[j]
+                if seen:
+                    continue
+                m = 0
+                for i in range(j, 4):
+                    if w[i] == w[j]:
+                        m |= 1 << i
+                rec_xy[k, r] = (x - tx0) | ((y - ty0) << 8) | (m << 16)
+                rec_tri[k, r] = w[j]
+                r += 1
+    return r
+
+
+@njit_parallel
+def _visible_records(start, items, edge, bias, zs, bbox, depth, winner, code, write, tile, ntx,
+                     rec_xy, rec_tri, count):
+    """The early depth pass and the winning-quad list, fused per tile (still in cache):
+    float32 depth, no depth clamp."""
+    for k in prange(len(start) - 1):
+        _tile_depth_pass(k, start, items, edge, bias, zs, bbox, depth, winner, code, write, 0,
+                         False, np.float32(0.0), np.float32(0.0), tile, ntx)
+        count[k] = _tile_records(k, winner, tile, ntx, rec_xy, rec_tri)
+
+
+@njit_parallel
+def _visible_records_stored(start, items, edge, bias, zs, bbox, depth, winner, code, write, dfmt,
+                            clamp, zlo, zhi, tile, ntx, rec_xy, rec_tri, count):
+    """_visible_records for another depth format or with the depth clamp."""
+    for k in prange(len(start) - 1):
+        _tile_depth_pass(k, start, items, edge, bias, zs, bbox, depth, winner, code, write, dfmt,
+                         clamp, zlo, zhi, tile, ntx)
+        count[k] = _tile_records(k, winner, tile, ntx, rec_xy, rec_tri)
 
 
 @njit_parallel
@@ -224,9 +255,14 @@ def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfm
     rec_xy = np.empty((ntiles, TILE * TILE), np.int32)      # <= 4 records a quad
     rec_tri = np.empty((ntiles, TILE * TILE), np.int32)
     count = np.empty(ntiles, np.int64)
-    _visible_records(start, items, tri.edge, tri.bias, tri.zs, tri.bbox, depth, winner,
-                     code, write, dfmt, np.array((1.0, 0.0) if zclamp is None else zclamp, np.float32),
-                     TILE, ntx, rec_xy, rec_tri, count)
+    if dfmt == 0 and zclamp is None:
+        _visible_records(start, items, tri.edge, tri.bias, tri.zs, tri.bbox, depth, winner,
+                         code, write, TILE, ntx, rec_xy, rec_tri, count)
+    else:
+        lo, hi = (0.0, 1.0) if zclamp is None else zclamp
+        _visible_records_stored(start, items, tri.edge, tri.bias, tri.zs, tri.bbox, depth, winner,
+                                code, write, int(dfmt), zclamp is not None, np.float32(lo),
+                                np.float32(hi), TILE, ntx, rec_xy, rec_tri, count)
     tile_start = np.zeros(ntiles + 1, np.int64)
     np.cumsum(count, out=tile_start[1:])
     r = int(tile_start[-1])
