@@ -2,14 +2,13 @@
 
 GL state (GL 4.6 §10.1 primitive modes, §13.6 provoking vertex, §13.8 viewport, §14.6.1
 front face and culling, §14.9.2 scissor, §17.3.4 depth test, §17.3.6 blending, §17.4.2
-masks) maps one to one onto softgl.draw's keywords: the draw renders into a softgl
-Framebuffer of the colour attachment's format (f1: RGBA8, f2: RGBA16F, f4: RGBA32F) and
-24-bit depth, filled from the bound framebuffer's images, which get its result back. A state softgl
-cannot reproduce raises NotImplementedError naming it.
+masks, polygon offset, depth clamp, point size) maps one to one onto softgl.draw's
+keywords: the draw renders into a softgl Framebuffer with one colour attachment per
+attachment, of its format (f1: RGBA8, f2: RGBA16F, f4: RGBA32F), and 24-bit depth, filled
+from the bound framebuffer's images, which get its result back. A state softgl cannot
+reproduce raises NotImplementedError naming it.
 """
 from __future__ import annotations
-
-import numpy as np
 
 from ..raster import DEPTH_COMPONENT24, RGBA8, RGBA16F, RGBA32F
 from ..raster import Framebuffer as SGFramebuffer

@@ -37,7 +37,7 @@ def _element_indices(indices, n: int, restart_index) -> np.ndarray | None:
     if idx.dtype.kind not in "iu":
         raise TypeError(f"indices: expected an integer array, got dtype {idx.dtype}")
     if idx.ndim != 1:
-        raise ValueError(f"indices: expected a 1-D element array for a strip or fan, got shape {idx.shape}")
+        raise ValueError(f"indices: expected an (m, 3) triangle array or a 1-D element array, got shape {idx.shape}")
     vertices = idx if restart_index is None else idx[idx != restart_index]
     if vertices.size and (vertices.min() < 0 or vertices.max() >= n):
         raise ValueError(f"indices: expected values in [0, {n}) (the vertex count), "

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from .blend import FORMAT_RGBA8, FORMAT_RGBA16F, FORMAT_RGBA32F, write_array
-from .depth import DEPTH_CODES, DEPTH_COMPONENT24, DEPTH_COMPONENT32F, DEPTH_FORMATS, stored_depth_array
+from .depth import DEPTH_CODES, DEPTH_COMPONENT32F, DEPTH_FORMATS, stored_depth_array
 from .state import gl_enum
 
 RGBA8, RGBA16F, RGBA32F = 0x8058, 0x881A, 0x8814

@@ -30,7 +30,7 @@ import numpy as np
 
 from .assembly import _element_indices
 from .clip import GUARD
-from .state import LINE_LOOP, LINE_STRIP, LINES
+from .state import LINE_LOOP, LINES
 from .vertex_stage import VertexOutput
 
 _F = np.float32
