@@ -62,7 +62,7 @@ _ENUMS = {
     "GL_DEPTH_TEST": 0x0B71, "GL_CULL_FACE": 0x0B44, "GL_BLEND": 0x0BE2, "GL_SCISSOR_TEST": 0x0C11,
     "GL_STENCIL_TEST": 0x0B90, "GL_DITHER": 0x0BD0, "GL_MULTISAMPLE": 0x809D,
     "GL_TEXTURE_CUBE_MAP_SEAMLESS": 0x884F, "GL_PROGRAM_POINT_SIZE": 0x8642,
-    "GL_POLYGON_OFFSET_FILL": 0x8037,
+    "GL_POLYGON_OFFSET_FILL": 0x8037, "GL_DEPTH_CLAMP": 0x864F,
     "GL_FRONT": 0x0404, "GL_BACK": 0x0405, "GL_FRONT_AND_BACK": 0x0408, "GL_CW": 0x0900,
     "GL_CCW": 0x0901,
     "GL_NEVER": 0x0200, "GL_LESS": 0x0201, "GL_EQUAL": 0x0202, "GL_LEQUAL": 0x0203,
@@ -158,6 +158,8 @@ class _Context:
         self.scissor_test, self.scissor_box = False, (0, 0, width, height)
         self.restart, self.restart_index = set(), 0         # GL_PRIMITIVE_RESTART(_FIXED_INDEX) on
         self.mgl.primitive_restart = None                   # off, as GL starts (§10.3.6)
+        self.offset, self.offset_fill = (0.0, 0.0), False    # glPolygonOffset, GL_POLYGON_OFFSET_FILL
+        self.depth_range, self.depth_clamp = (0.0, 1.0), False
 
     def name(self) -> int:
         self.names += 1
@@ -245,9 +247,15 @@ def _set_capability(ctx, cap, on: bool) -> None:
         _restart_state(ctx)
     elif cap in (0x0BD0, 0x809D, 0x8642):
         return                                  # dithering and multisampling change nothing in softgl
-    elif cap in (0x0B90, 0x8037):
+    elif cap == 0x8037:
+        ctx.offset_fill = on
+        _offset_state(ctx)
+    elif cap == 0x864F:
+        ctx.depth_clamp = on
+        _depth_state(ctx)
+    elif cap == 0x0B90:
         if on:
-            raise NotImplementedError(f"softgl.gl: glEnable(0x{cap:04X}) (stencil test, polygon offset)")
+            raise NotImplementedError("softgl.gl: glEnable(GL_STENCIL_TEST) (no stencil buffer)")
     else:
         raise _Fault(0x0500, f"cap 0x{int(cap):04X} is not a capability")
 
@@ -340,7 +348,29 @@ def glBlendColor(ctx, red, green, blue, alpha) -> None:
 
 @_gl
 def glDepthRange(ctx, near, far) -> None:
-    ctx.mgl.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+    ctx.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+    _depth_state(ctx)
+
+
+def _depth_state(ctx) -> None:
+    """glDepthRange and GL_DEPTH_CLAMP as softgl.moderngl keeps them (its depth_clamp_range)."""
+    if ctx.depth_clamp:
+        ctx.mgl.depth_clamp_range = ctx.depth_range
+    else:
+        ctx.mgl.depth_clamp_range = None
+        ctx.mgl.depth_range = ctx.depth_range
+
+
+@_gl
+def glPolygonOffset(ctx, factor, units) -> None:
+    ctx.offset = (float(factor), float(units))
+    _offset_state(ctx)
+
+
+def _offset_state(ctx) -> None:
+    """GL_POLYGON_OFFSET_FILL with glPolygonOffset's values: softgl.moderngl offsets when
+    either is non-zero, as moderngl does."""
+    ctx.mgl.polygon_offset = ctx.offset if ctx.offset_fill else (0.0, 0.0)
 
 
 @_gl
@@ -365,7 +395,8 @@ def glIsEnabled(ctx, cap) -> int:
     if cap in _FLAGS:
         return int(bool(ctx.mgl.flags & _FLAGS[cap]))
     states = {0x884F: ctx.mgl.seamless, 0x0C11: ctx.scissor_test,
-              0x8F9D: 0x8F9D in ctx.restart, 0x8D69: 0x8D69 in ctx.restart}
+              0x8F9D: 0x8F9D in ctx.restart, 0x8D69: 0x8D69 in ctx.restart,
+              0x8037: ctx.offset_fill, 0x864F: ctx.depth_clamp}
     return int(bool(states[_enum(cap, states, "cap")]))
 
 

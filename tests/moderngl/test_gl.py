@@ -1,4 +1,5 @@
 """softgl.gl: PyOpenGL's C-style calls; the lecture's cube-map program against llvmpipe."""
+import ctypes
 import importlib.util
 import os
 import sys
@@ -132,3 +133,65 @@ def test_sub_images_and_deletes():
     assert sgl.glGetError() == sgl.GL_INVALID_VALUE
     sgl.glDeleteTextures([tex])
     assert tex not in sgl._current.textures and sgl.glIsEnabled(sgl.GL_DEPTH_TEST) == 0
+
+
+def test_pipeline_state_calls_reach_the_draw(gl):
+    """glBlendFuncSeparate / glBlendEquationSeparate / glBlendColor, glPolygonOffset with
+    GL_POLYGON_OFFSET_FILL, glDepthRange with GL_DEPTH_CLAMP, glProvokingVertex and
+    GL_PRIMITIVE_RESTART_FIXED_INDEX through softgl.gl give llvmpipe's pixels."""
+    import moderngl
+
+    from tests.moderngl.pipeline_scripts import gl_function
+    u, f, d = ctypes.c_uint, ctypes.c_float, ctypes.c_double
+    names = {"glBlendFuncSeparate": (u, u, u, u), "glBlendEquationSeparate": (u, u),
+             "glBlendColor": (f, f, f, f), "glPolygonOffset": (f, f), "glDepthRange": (d, d),
+             "glProvokingVertex": (u,), "glEnable": (u,), "glDisable": (u,)}
+    calls = [("glEnable", 0x0BE2), ("glBlendFuncSeparate", 0x8001, 0x0304, 0x0300, 0x0001),
+             ("glBlendEquationSeparate", 0x800B, 0x8008), ("glBlendColor", 0.25, 0.5, 0.75, 0.5),
+             ("glEnable", 0x8037), ("glPolygonOffset", 1.0, 30.0), ("glEnable", 0x864F),
+             ("glDepthRange", 0.2, 0.7), ("glProvokingVertex", 0x8E4D), ("glEnable", 0x0B71)]
+    vs = "#version 330\nin vec4 p; in vec4 c; flat out vec4 v; void main() { v = c; gl_Position = p; }"
+    fs = "#version 330\nflat in vec4 v; out vec4 o; void main() { o = v; }"
+    rng = np.random.default_rng(2)
+    data = np.concatenate([rng.uniform(-1, 1, (9, 2)), rng.uniform(-1.5, 1.5, (9, 1)), np.ones((9, 1)),
+                           rng.integers(0, 256, (9, 4)) / 255], 1).astype(np.float32)
+    fbo = gl.framebuffer(color_attachments=[gl.texture((16, 16), 4)], depth_attachment=gl.depth_renderbuffer((16, 16)))
+    fbo.use()
+    fbo.clear(0.5, 0.25, 0.75, 1.0, depth=1.0)
+    prog = gl.program(vertex_shader=vs, fragment_shader=fs)
+    vao = gl.vertex_array(prog, [(gl.buffer(data.tobytes()), "4f 4f", "p", "c")])
+    for name, *args in calls:
+        gl_function(name, *names[name])(*args)
+    vao.render(moderngl.TRIANGLE_STRIP)
+    expected = np.frombuffer(fbo.read(components=4), np.uint8)
+    for name, *args in calls[::-1]:                 # GL's initial state back for the other tests
+        if name == "glEnable":
+            gl_function("glDisable", u)(*args)
+    for name, *args in [("glDepthRange", 0.0, 1.0), ("glProvokingVertex", 0x8E4E), ("glPolygonOffset", 0.0, 0.0),
+                        ("glBlendFuncSeparate", 1, 0, 1, 0), ("glBlendEquationSeparate", 0x8006, 0x8006),
+                        ("glBlendColor", 0.0, 0.0, 0.0, 0.0)]:
+        gl_function(name, *names[name])(*args)
+    gl.enable_only(moderngl.NOTHING)
+
+    sgl.create_context(16, 16)
+    prog = _program(vs, fs)
+    sgl.glUseProgram(prog)
+    sgl.glClearColor(0.5, 0.25, 0.75, 1.0)
+    sgl.glClear(sgl.GL_COLOR_BUFFER_BIT | sgl.GL_DEPTH_BUFFER_BIT)
+    sgl.glBindVertexArray(sgl.glGenVertexArrays(1))
+    sgl.glBindBuffer(sgl.GL_ARRAY_BUFFER, sgl.glGenBuffers(1))
+    sgl.glBufferData(sgl.GL_ARRAY_BUFFER, data.nbytes, data, sgl.GL_STATIC_DRAW)
+    for index, name in enumerate(("p", "c")):
+        loc = sgl.glGetAttribLocation(prog, name)
+        sgl.glEnableVertexAttribArray(loc)
+        sgl.glVertexAttribPointer(loc, 4, sgl.GL_FLOAT, sgl.GL_FALSE, 32, ctypes.c_void_p(16 * index))
+    for name, *args in calls:
+        getattr(sgl, name)(*args)
+    sgl.glDrawArrays(sgl.GL_TRIANGLE_STRIP, 0, 9)
+    assert sgl.glGetError() == sgl.GL_NO_ERROR
+    got = np.frombuffer(sgl.glReadPixels(0, 0, 16, 16, sgl.GL_RGBA, sgl.GL_UNSIGNED_BYTE), np.uint8)
+    diff = np.abs(got.astype(int) - expected.astype(int)).reshape(-1, 4).max(axis=1)
+    drawn = (expected.reshape(-1, 4) != np.array([128, 64, 191, 255])).any(axis=1)
+    assert drawn.mean() > 0.25
+    # measured: 84 % identical, the rest 1/255 off (llvmpipe blends unorm8 in fixed point)
+    assert (diff <= 1).all() and (diff == 0).mean() >= 0.75, (diff > 0).mean()
