@@ -22,12 +22,14 @@ Varyings: as on llvmpipe, a varying is linear along the major axis in window spa
 perspective-correct (§14.5.1 eq. 14.5 evaluated on the unmoved segment): each corner gets
 the value the segment's interpolation gives at its major coordinate, with the clip w of
 that point, so the triangles' perspective-correct rule reproduces it everywhere. Lines
-face the front; there is no numba twin (lines are few).
+face the front. The per-segment decisions are scalar numba functions (their plain-Python
+twins run under NUMBA_DISABLE_JIT, and a test compares the two); the rest is numpy.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from ..numba_config import njit
 from .assembly import _element_indices
 from .clip import GUARD
 from .state import LINE_LOOP, LINES
@@ -79,14 +81,18 @@ def clip_segments(position, values, segs, distances, depth_clamp: bool):
     return ends, vals, keep
 
 
+@njit
 def _iround(a):
-    return np.where(a >= 0, np.floor(a + 0.5), -np.floor(-a + 0.5)).astype(np.int64)
+    """llvmpipe's fixed-point rounding: half away from zero."""
+    return np.int64(np.floor(a + 0.5)) if a >= 0 else -np.int64(np.floor(-a + 0.5))
 
 
+@njit
 def _sign(a):
     return a >= 0
 
 
+@njit
 def _start_end(d1, e1, d2, e2, f1, f2, dm, dn, slope, bottom_first: bool):
     """The diamond-exit decisions (draw the start pixel? the end pixel?) of a segment
     along its major axis m (the other axis n): d = the end points' offsets from their
@@ -114,6 +120,7 @@ def _start_end(d1, e1, d2, e2, f1, f2, dm, dn, slope, bottom_first: bool):
     return start, end
 
 
+@njit
 def _moves(x1, y1, x2, y2):
     """The moves (x, y of the first end, x, y of the second end) of a segment's ends, in
     pixels, whether it is x-major, and whether its ends swap (the parallelogram runs
@@ -121,7 +128,8 @@ def _moves(x1, y1, x2, y2):
     dx, dy = x1 - x2, y1 - y2
     x1d, y1d = x1 - np.floor(x1) - _F(0.5), y1 - np.floor(y1) - _F(0.5)
     x2d, y2d = x2 - np.floor(x2) - _F(0.5), y2 - np.floor(y2) - _F(0.5)
-    fixed = [int(_iround(np.float64(v * _F(256)))) for v in (x1d, y1d, x2d, y2d)]
+    fixed = (_iround(np.float64(x1d * _F(256))), _iround(np.float64(y1d * _F(256))),
+             _iround(np.float64(x2d * _F(256))), _iround(np.float64(y2d * _F(256))))
     half = _F(0.5)
     if abs(dx) >= abs(dy):                 # x-major
         slope = dy / dx
@@ -160,49 +168,64 @@ def _moves(x1, y1, x2, y2):
     return (yo * slope, yo, ye * slope, ye), False, dy > 0
 
 
+@njit
+def _corners(xw, yw, cx, cy, major):
+    """Per segment k (window ends xw, yw (k, 2) float32): the fixed-point corners cx, cy
+    (k, 4) of its parallelogram (1/256 pixel, pixel centres at integers), whether it is
+    x-major; returns which segments draw (not degenerate, finite)."""
+    ok = np.zeros(len(xw), np.bool_)
+    for k in range(len(xw)):
+        x1, y1, x2, y2 = xw[k, 0], yw[k, 0], xw[k, 1], yw[k, 1]
+        if not (np.isfinite(x1) and np.isfinite(y1) and np.isfinite(x2) and np.isfinite(y2)):
+            continue
+        if (x1 - x2) * (x1 - x2) + (y1 - y2) * (y1 - y2) == 0:
+            continue
+        moves, major_x, swap = _moves(x1, y1, x2, y2)
+        xo, yo, xe, ye = moves
+        s, e = (1, 0) if swap else (0, 1)
+        sx0 = _iround(np.float64((xw[k, s] + xo - _F(0.5)) * _F(256)))
+        sx1 = _iround(np.float64((xw[k, e] + xe - _F(0.5)) * _F(256)))
+        sy0 = _iround(np.float64((yw[k, s] + yo - _F(0.5)) * _F(256)))
+        sy1 = _iround(np.float64((yw[k, e] + ye - _F(0.5)) * _F(256)))
+        hx, hy = (0, 128) if major_x else (128, 0)             # half the width, across
+        cx[k, 0], cx[k, 1], cx[k, 2], cx[k, 3] = sx0 - hx, sx1 - hx, sx1 + hx, sx0 + hx
+        cy[k, 0], cy[k, 1], cy[k, 2], cy[k, 3] = sy0 - hy, sy1 - hy, sy1 + hy, sy0 + hy
+        major[k] = major_x
+        ok[k] = True
+    return ok
+
+
 def line_quads(ends, vals, viewport):
     """The parallelograms of clipped segments ``ends`` (k, 2, 4) clip coordinates with
-    values ``vals`` (k, 2, C): corner clip positions (4k, 4), corner values (4k, C)
-    (see the module docstring) and triangles (2k', 3) over them, with the segment each
+    values ``vals`` (k, 2, C): corner clip positions (4k', 4), corner values (4k', C)
+    (see the module docstring), triangles (2k', 3) over them, and the segment each
     triangle draws (2k',)."""
     vx, vy, vw, vh = (float(v) for v in viewport)
-    iw = _F(1) / ends[:, :, 3].astype(_F)
-    xw = (ends[:, :, 0].astype(_F) * iw) * _F(vw / 2) + _F(vx + vw / 2)
-    yw = (ends[:, :, 1].astype(_F) * iw) * _F(vh / 2) + _F(vy + vh / 2)
-    corners, values, drawn = [], [], []
-    zw = ends[:, :, 2] / ends[:, :, 3]
-    for k in range(len(ends)):
-        x1, y1, x2, y2 = xw[k, 0], yw[k, 0], xw[k, 1], yw[k, 1]
-        if not np.isfinite([x1, y1, x2, y2]).all() or (x1 - x2) * (x1 - x2) + (y1 - y2) * (y1 - y2) == 0:
-            continue
-        (xo, yo, xe, ye), major_x, swap = _moves(x1, y1, x2, y2)
-        s, e = (1, 0) if swap else (0, 1)
-        snap = [int(_iround(np.float64((v + o - _F(0.5)) * _F(256))))
-                for v, o in ((xw[k, s], xo), (xw[k, e], xe), (yw[k, s], yo), (yw[k, e], ye))]
-        if major_x:
-            cx = np.array([snap[0], snap[1], snap[1], snap[0]])
-            cy = np.array([snap[2] - 128, snap[3] - 128, snap[3] + 128, snap[2] + 128])
-        else:
-            cx = np.array([snap[0] - 128, snap[1] - 128, snap[1] + 128, snap[0] + 128])
-            cy = np.array([snap[2], snap[3], snap[3], snap[2]])
-        wx, wy = cx / 256 + 0.5, cy / 256 + 0.5              # corner window positions
-        # the segment's parameter at each corner's major coordinate, in window space
-        major = wx if major_x else wy
-        m0, m1 = (xw[k, 0], xw[k, 1]) if major_x else (yw[k, 0], yw[k, 1])
-        u = (major - np.float64(m0)) / (np.float64(m1) - np.float64(m0))
-        inv = (1 - u) / ends[k, 0, 3] + u / ends[k, 1, 3]                # 1 / w, linear
-        w = 1.0 / inv
-        z = (1 - u) * zw[k, 0] + u * zw[k, 1]
-        values.append(((1 - u)[:, None] * vals[k, 0] / ends[k, 0, 3]
-                       + u[:, None] * vals[k, 1] / ends[k, 1, 3]) * w[:, None])
-        xd, yd = (wx - vx) / (vw / 2) - 1, (wy - vy) / (vh / 2) - 1
-        corners.append(np.stack([xd * w, yd * w, z * w, w], axis=1))
-        drawn.append(k)
-    if not corners:
-        return np.zeros((0, 4)), np.zeros((0, vals.shape[2])), np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        iw = _F(1) / ends[:, :, 3].astype(_F)
+        xw = np.ascontiguousarray((ends[:, :, 0].astype(_F) * iw) * _F(vw / 2) + _F(vx + vw / 2))
+        yw = np.ascontiguousarray((ends[:, :, 1].astype(_F) * iw) * _F(vh / 2) + _F(vy + vh / 2))
+    k = len(ends)
+    cx, cy = np.zeros((k, 4), np.int64), np.zeros((k, 4), np.int64)
+    major = np.zeros(k, bool)
+    drawn = np.flatnonzero(_corners(xw, yw, cx, cy, major))
+    cx, cy, major, ends, vals = cx[drawn], cy[drawn], major[drawn], ends[drawn], vals[drawn]
+    wx, wy = cx / 256 + 0.5, cy / 256 + 0.5                   # corner window positions
+    # the segment's parameter at each corner's major coordinate, in window space
+    m = np.where(major[:, None], wx, wy)
+    m0 = np.where(major, xw[drawn, 0], yw[drawn, 0]).astype(np.float64)[:, None]
+    m1 = np.where(major, xw[drawn, 1], yw[drawn, 1]).astype(np.float64)[:, None]
+    u = (m - m0) / (m1 - m0)                                  # (k', 4)
+    w0, w1 = ends[:, 0, 3][:, None], ends[:, 1, 3][:, None]
+    w = 1.0 / ((1 - u) / w0 + u / w1)                         # 1 / w is linear
+    z = (1 - u) * (ends[:, 0, 2] / ends[:, 0, 3])[:, None] + u * (ends[:, 1, 2] / ends[:, 1, 3])[:, None]
+    values = ((1 - u)[:, :, None] * (vals[:, 0] / w0)[:, None] + u[:, :, None] * (vals[:, 1] / w1)[:, None]) \
+        * w[:, :, None]
+    xd, yd = (wx - vx) / (vw / 2) - 1, (wy - vy) / (vh / 2) - 1
+    corners = np.stack([xd * w, yd * w, z * w, w], axis=2)
     base = 4 * np.arange(len(drawn))[:, None]
     tris = np.concatenate([base + [0, 1, 2], base + [0, 2, 3]], axis=1).reshape(-1, 3)
-    return np.concatenate(corners), np.concatenate(values), tris, np.repeat(drawn, 2)
+    return (corners.reshape(-1, 4), values.reshape(4 * len(drawn), vals.shape[2]), tris, np.repeat(drawn, 2))
 
 
 def expand_lines(vout: VertexOutput, segs: np.ndarray, provoking: np.ndarray, viewport,

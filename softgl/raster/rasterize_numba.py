@@ -198,14 +198,24 @@ def _quad_mask(edge, bias, bbox, t, qx, qy):
 @njit_parallel
 def _covered_quads(start, items, edge, bias, bbox, width, height, tile, ntx,
                    count, out_start, qx, qy, qtri, qmask, emit):
-    """Count (emit=False) or write (emit=True) the covered quad records of every tile."""
+    """Count (emit=False) or write (emit=True) the covered quad records of every tile:
+    per quad row, only the quads over the covered spans of its two pixel rows (exact, as
+    in _visible_records) are tested, so a thin triangle costs its area, not its box."""
     for k in prange(len(start) - 1):
         r = out_start[k] if emit else 0
         for n in range(start[k], start[k + 1]):
             t = items[n]
             x0, y0, x1, y1 = _clip_box(bbox, t, k, tile, ntx, width, height)
             for y in range(y0 & ~1, y1 + 1, 2):
-                for x in range(x0 & ~1, x1 + 1, 2):
+                ulo, uhi = x1 + 1, x0 - 1
+                for yy in range(max(y, y0), min(y + 1, y1) + 1):
+                    lo, hi = x0, x1
+                    for i in range(3):
+                        e = edge[t, i, 0] + x0 * edge[t, i, 1] + yy * edge[t, i, 2] + bias[t, i] - 1
+                        lo, hi = _span(e, edge[t, i, 1], x0, lo, hi)
+                    if lo <= hi:
+                        ulo, uhi = min(ulo, lo), max(uhi, hi)
+                for x in range(ulo & ~1, uhi + 1, 2):
                     m = _quad_mask(edge, bias, bbox, t, x, y)
                     if m:
                         if emit:

@@ -320,3 +320,35 @@ def test_points_cover_their_square_and_give_point_coord(backend):
     s = (np.arange(6, 10) + 0.5 - 6) / 4
     np.testing.assert_allclose(fb.color[6, 6:10, 0], s, atol=1e-6)
     np.testing.assert_allclose(fb.color[6:10, 6, 1], 1 - s, atol=1e-6)     # t = 0 at the top
+
+
+@given(st.integers(0, 2**32 - 1))
+def test_line_corners_compiled_equal_their_python_twin(seed):
+    """The diamond-exit decisions (lines._corners) compiled and run as plain Python agree,
+    on random ends, half of them on pixel centres, edges and diamond corners."""
+    from softgl.raster import lines
+    rng = np.random.default_rng(seed)
+    xw = rng.uniform(-3, 40, (64, 2)).astype(np.float32)
+    yw = rng.uniform(-3, 30, (64, 2)).astype(np.float32)
+    snap = rng.random((64, 2)) < 0.5
+    xw[snap] = np.round(xw[snap] * 2) / 2
+    yw[snap] = np.round(yw[snap] * 2) / 2
+    out = []
+    for compiled in (True, False):
+        cx, cy, major = np.zeros((64, 4), np.int64), np.zeros((64, 4), np.int64), np.zeros(64, bool)
+        if compiled:
+            ok = lines._corners(xw, yw, cx, cy, major)
+        else:                              # every helper as plain Python, then restored
+            names = ("_iround", "_sign", "_start_end", "_moves")
+            saved = {n: getattr(lines, n) for n in names}
+            try:
+                for n in names:
+                    setattr(lines, n, saved[n].py_func)
+                ok = lines._corners.py_func(xw, yw, cx, cy, major)
+            finally:
+                for n in names:
+                    setattr(lines, n, saved[n])
+        out.append((ok, cx, cy, major))
+    assert out[0][0].sum() > 50
+    for a, b in zip(*out):
+        np.testing.assert_array_equal(a, b)
