@@ -21,6 +21,7 @@ class Variable:
     interpolation: str = "smooth"
     has_initializer: bool = False      # a uniform declared with an initial value
     implicit_size: bool = False        # declared ``a[]``: a later declaration may size it
+    location: int | None = None        # layout(location = N) of an in / out
 
 
 @dataclass

@@ -361,6 +361,8 @@ class Translator:
                 self.const_decl(dec, t, global_=True)
                 continue
             var = self.declare_global(dec.name, t, storage, interpolation=interpolation)
+            if "location" in spec.layout:
+                var.location = int(spec.layout["location"])
             if dec.init is not None and storage in ("uniform", "global"):
                 lines, self.lines = self.lines, []
                 saved_depth, self.depth = self.depth, 0

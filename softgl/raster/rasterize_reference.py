@@ -13,8 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .blend import blend_array
-from .depth import depth_pass_array
+from .blend import ColorWrite, write_array
+from .depth import depth_pass_array, stored_depth_array
+from .stencil import stencil_array
 from .fragments import Quads
 from .setup import Triangles, depth_from_edges, edge_values
 
@@ -33,7 +34,9 @@ def covered_quads(tri: Triangles, width: int, height: int) -> Quads:
     for j in range(4):
         x, y = qx + (j & 1), qy + (j >> 1)
         inside = (edge_values(tri, t, x, y) + tri.bias[t] > 0).all(axis=1)
-        mask |= (inside & (x < width) & (y < height)).astype(np.int64) << j
+        box = tri.bbox[t]
+        inside &= (box[:, 0] <= x) & (x <= box[:, 2]) & (box[:, 1] <= y) & (y <= box[:, 3])
+        mask |= inside.astype(np.int64) << j
     hit = mask != 0
     return Quads(qx[hit], qy[hit], t[hit], mask[hit])
 
@@ -51,7 +54,8 @@ def _layers(x: np.ndarray, y: np.ndarray, width: int):
         yield np.flatnonzero(rank == layer)
 
 
-def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool) -> np.ndarray:
+def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0,
+               zclamp=None) -> np.ndarray:
     """Depth-only pass (early depth test): the last triangle to pass at each pixel.
 
     Updates ``depth`` (H, W) float32 in place if ``write``; returns (H, W) int32 triangle
@@ -63,6 +67,9 @@ def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool) -> np.
     t = np.repeat(quads.tri, 4)
     x, y, t = x[covered], y[covered], t[covered]
     z = depth_from_edges(tri, t, edge_values(tri, t, x, y))
+    if zclamp is not None:
+        z = np.clip(z, np.float32(zclamp[0]), np.float32(zclamp[1]))
+    z = stored_depth_array(dfmt, z)
     winner = np.full(depth.shape, -1, np.int32)
     for f in _layers(x, y, width):
         f = f[depth_pass_array(code, z[f], depth[y[f], x[f]])]
@@ -72,9 +79,10 @@ def visibility(tri: Triangles, depth: np.ndarray, code: int, write: bool) -> np.
     return winner
 
 
-def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool) -> Quads:
+def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfmt: int = 0,
+                  zclamp=None) -> Quads:
     """Early depth pass and the (quad, triangle) records of the pixels each triangle won."""
-    return winner_quads(visibility(tri, depth, code, write))
+    return winner_quads(visibility(tri, depth, code, write, dfmt, zclamp))
 
 
 def winner_quads(winner: np.ndarray) -> Quads:
@@ -92,20 +100,28 @@ def winner_quads(winner: np.ndarray) -> Quads:
 
 def resolve(quads: Quads, z: np.ndarray, src: np.ndarray, keep: np.ndarray,
             color: np.ndarray, depth: np.ndarray, test: bool, code: int, write: bool,
-            blend: int) -> None:
-    """Per-fragment operations (§17.3) on the written, kept fragments, in primitive order.
+            out: ColorWrite, stencil=None, sstate=None, facing=None) -> None:
+    """Per-fragment operations (§17.3) on the written, kept fragments, in primitive order:
+    the stencil test and its updates (``sstate`` (2, 7), stencil.py; ``facing`` (r,) bool
+    per record), the depth test and writes, then blending, mask and format.
 
     z (4r,) float32 window depth; src (4r, 4) float32 shader colours; keep (4r,) bool
-    (not discarded). Updates ``color`` (H, W, 4) and ``depth`` (H, W) in place.
+    (not discarded). Updates ``color`` (H, W, 4), ``depth`` (H, W) and ``stencil`` in place.
     """
     x, y, writes = quads.fragment_pixels()
     live = np.flatnonzero(writes & keep)
     x, y = x[live], y[live]
     for f in _layers(x, y, depth.shape[1]):
         k = live[f]
-        if test:
+        if sstate is not None:
+            st = sstate[np.where(facing[k // 4], 0, 1)]              # (n, 7) per fragment
+            deep = depth_pass_array(code, z[k], depth[y[f], x[f]]) if test else np.ones(len(k), bool)
+            passed, stencil[y[f], x[f]] = stencil_array(st, stencil[y[f], x[f]].astype(np.int64), deep)
+            f, k = f[passed], k[passed]
+        elif test:
             passed = depth_pass_array(code, z[k], depth[y[f], x[f]])
             f, k = f[passed], k[passed]
-            if write:
-                depth[y[f], x[f]] = z[k]
-        color[y[f], x[f]] = blend_array(blend, src[k], color[y[f], x[f]])
+        if test and write:
+            depth[y[f], x[f]] = z[k]
+        color[y[f], x[f]] = write_array(out.bstate, out.bcolor, out.cmask, out.fmt, src[k],
+                                        color[y[f], x[f]])

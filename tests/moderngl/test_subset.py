@@ -50,9 +50,10 @@ def _triangle(ctx):
     return prog, ctx.vertex_array(prog, [(ctx.buffer(data.tobytes()), "3f", "in_pos")])
 
 
-@pytest.mark.parametrize("mode, name", [(mgl.POINTS, "POINTS"), (mgl.LINES, "LINES"),
-                                        (mgl.LINE_STRIP, "LINE_STRIP")])
-def test_points_and_lines_are_not_implemented(ctx, mode, name):
+@pytest.mark.parametrize("mode, name", [(mgl.LINES_ADJACENCY, "LINES_ADJACENCY"),
+                                        (mgl.TRIANGLES_ADJACENCY, "TRIANGLES_ADJACENCY"),
+                                        (mgl.PATCHES, "PATCHES")])
+def test_adjacency_and_patches_are_not_implemented(ctx, mode, name):
     _, vao = _triangle(ctx)
     ctx.simple_framebuffer((4, 4)).use()
     with pytest.raises(NotImplementedError, match=name):
@@ -60,10 +61,7 @@ def test_points_and_lines_are_not_implemented(ctx, mode, name):
 
 
 @pytest.mark.parametrize("setup, feature", [
-    (lambda ctx: setattr(ctx, "blend_func", (mgl.ONE, mgl.ZERO)), "blend_func"),
-    (lambda ctx: setattr(ctx, "blend_equation", mgl.MAX), "blend_equation"),
     (lambda ctx: setattr(ctx, "wireframe", True), "wireframe"),
-    (lambda ctx: setattr(ctx, "polygon_offset", (1.0, 1.0)), "polygon_offset"),
 ])
 def test_fixed_function_outside_the_subset(ctx, setup, feature):
     _, vao = _triangle(ctx)
@@ -81,8 +79,6 @@ def test_fixed_function_outside_the_subset(ctx, setup, feature):
     (lambda ctx: ctx.texture((2, 2), 4, dtype="i4"), "'i4'"),
     (lambda ctx: ctx.compute_shader("void main() {}"), "compute"),
     (lambda ctx: ctx.program(vertex_shader=scripts.MESH_VS, geometry_shader="x"), "geometry_shader"),
-    (lambda ctx: ctx.framebuffer([ctx.texture((2, 2), 4), ctx.texture((2, 2), 4)]).use()
-     or _triangle(ctx)[1].render(), "several colour attachments"),
 ])
 def test_objects_outside_the_subset(ctx, call, feature):
     with pytest.raises(NotImplementedError, match=feature):
