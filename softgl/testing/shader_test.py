@@ -21,6 +21,7 @@ from .. import raster
 from ..frontend.errors import GLSLError
 from ..frontend.program import GLSLProgram, sampler_names, uniform_type
 from ..frontend.translate import Unsupported
+from ..frontend.types import builtin_type
 from ..texture import (Sampler, Texture2D, Texture2DArray, Texture3D, sampler1D, sampler1DShadow, sampler2D,
                        sampler2DArray, sampler2DArrayShadow, sampler2DShadow, sampler3D)
 
@@ -297,6 +298,11 @@ class Runner:
                             else np.float32(float(v)) for v in nums], np.float32)
         else:
             raise Skip(f"uniform type {kind}")
+        given = builtin_type(kind)
+        if given is not None and arr.size < given.size:
+            # shader_runner passes a whole value of the command's type even when the line
+            # gives fewer numbers (the rest are left unset there): softgl sets them to zero
+            arr = np.concatenate([arr, np.zeros(given.size - arr.size, arr.dtype)])
         if t is None or (not t.dims and not t.is_opaque_or_struct and arr.size != t.size):
             return          # no such active uniform, or a glUniform of the wrong size: GL ignores it
         self.uniforms[name] = arr

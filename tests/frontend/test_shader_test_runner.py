@@ -56,3 +56,12 @@ def test_piglit_glsl_110_execution_mostly_passes():
     results = [run_file(f) for f in files]
     assert not [r for r in results if r.reason.startswith("crash")]
     assert sum(r.status == "pass" for r in results) >= 0.8 * len(results)
+
+
+def test_a_uniform_line_with_fewer_numbers_than_its_type_sets_the_rest_to_zero(tmp_path):
+    src = (HERE / "uniform-struct-array.shader_test").read_text()
+    src = src.replace("uniform vec3 s[1].c 0.0 1.0 0.0", "uniform vec3 s[1].c 0.0 1.0")
+    (tmp_path / "u.shader_test").write_text(src)
+    assert run_file(tmp_path / "u.shader_test").status == "pass"
+    (tmp_path / "u.shader_test").write_text(src.replace("(0.0, 1.0, 0.0)", "(0.0, 1.0, 1.0)"))
+    assert run_file(tmp_path / "u.shader_test").status == "fail"
