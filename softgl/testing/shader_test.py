@@ -60,7 +60,7 @@ class ProbeFailure(Exception):
 @dataclass
 class Result:
     path: str
-    status: str                  # "pass", "fail", "skip"
+    status: str                  # "pass", "warn" (only a `probe warn` missed), "fail", "skip"
     reason: str = ""
     seconds: float = 0.0
 
@@ -307,11 +307,21 @@ class Runner:
             return          # no such active uniform, or a glUniform of the wrong size: GL ignores it
         self.uniforms[name] = arr
 
-    def run(self):
+    def run(self) -> list[str]:
+        """Run the [test] commands; returns the misses of `probe warn` commands (piglit's
+        "warn": a result the test finds doubtful, not wrong)."""
         if self.expect_link_error:
             raise ProbeFailure("expected a link error, but the program linked")
+        warnings = []
         for line, cmd in self.t.test:
+            if cmd.startswith("probe warn "):
+                try:
+                    self.command_probe(line, "probe " + cmd[len("probe warn "):])
+                except ProbeFailure as miss:
+                    warnings.append(str(miss))
+                continue
             self.command(line, cmd)
+        return warnings
 
     def command(self, line, cmd):
         m = re.match
@@ -458,8 +468,8 @@ def run_file(path, compile_shaders=False) -> Result:
         test = parse_file(text)
         if not test.fragment and not test.vertex and not test.passthrough:
             raise Skip("no vertex or fragment shader")
-        Runner(test, compile_shaders).run()
-        status, reason = "pass", ""
+        warnings = Runner(test, compile_shaders).run()
+        status, reason = ("warn", warnings[0]) if warnings else ("pass", "")
     except Skip as err:
         status, reason = "skip", str(err)
     except Unsupported as err:
@@ -496,8 +506,9 @@ def run_command(paths, json_path=None, compile_shaders=False) -> int:
         r = run_file(f, compile_shaders)
         results.append(r)
         print(f"{r.status}: {f}" + (f": {r.reason}" if r.reason else ""), flush=True)
-    counts = {k: sum(r.status == k for r in results) for k in ("pass", "fail", "skip")}
-    print(f"{counts['pass']} passed, {counts['fail']} failed, {counts['skip']} skipped")
+    counts = {k: sum(r.status == k for r in results) for k in ("pass", "warn", "fail", "skip")}
+    warned = f", {counts['warn']} warned" if counts["warn"] else ""
+    print(f"{counts['pass']} passed{warned}, {counts['fail']} failed, {counts['skip']} skipped")
     if json_path:
         tmp = f"{json_path}.partial"
         with open(tmp, "w") as fh:

@@ -65,3 +65,12 @@ def test_a_uniform_line_with_fewer_numbers_than_its_type_sets_the_rest_to_zero(t
     assert run_file(tmp_path / "u.shader_test").status == "pass"
     (tmp_path / "u.shader_test").write_text(src.replace("(0.0, 1.0, 0.0)", "(0.0, 1.0, 1.0)"))
     assert run_file(tmp_path / "u.shader_test").status == "fail"
+
+
+def test_a_missed_probe_warn_is_a_warning_not_a_failure(tmp_path, capsys):
+    src = (HERE / "uniform-struct-array.shader_test").read_text()
+    (tmp_path / "w.shader_test").write_text(src + "probe warn all rgba 0.0 0.0 1.0 1.0\n")
+    assert main(["shader-test", str(tmp_path / "w.shader_test")]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("warn: ") and "expected (0.0000, 0.0000, 1.0000, 1.0000)" in out[0]
+    assert out[-1] == "0 passed, 1 warned, 0 failed, 0 skipped"
