@@ -16,11 +16,12 @@ import numba
 
 from . import progress  # noqa: F401  registers the one-time notice when numba compiles
 
-#: Serial kernel: cached, no fast-math (GLSL float32 semantics need IEEE rounding and NaN).
-njit = numba.njit(cache=True, nogil=True, fastmath=False)
+#: Serial kernel: cached, no fast-math (GLSL float32 semantics need IEEE rounding and NaN),
+#: IEEE division (x / 0 is +-inf or NaN, as in GLSL, not a ZeroDivisionError).
+njit = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
 
 #: Parallel kernel: the same, spread over the numba thread pool with ``numba.prange``.
-njit_parallel = numba.njit(cache=True, nogil=True, fastmath=False, parallel=True)
+njit_parallel = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy", parallel=True)
 
 prange = numba.prange
 

@@ -21,7 +21,6 @@ of functions compiled per sampler state (softgl.compile.lookups).
 from __future__ import annotations
 
 from ..glsl.derivatives import DIFFERENCES
-from ..texture.kernels import I_NLEVELS, I_Q
 
 #: derivative node op -> (minuend, subtrahend) fragments of each of the quad's four
 _DERIVS = {f"dfd{axis}_{precision}": taps for (axis, precision), taps in DIFFERENCES.items()}
@@ -54,7 +53,7 @@ def generate(nodes: list, outputs: list[int], sampler_states: list, n_params=(0,
              sampling: bool = True) -> tuple[str, dict]:
     """Source of a module defining ``kernel`` (see the module docstring), and a summary.
 
-    ``sampler_states``: per sampler slot, its packed (ints, floats) state (kernels.pack).
+    ``sampler_states``: per sampler slot, its state (lookups.slot_spec).
     Each (slot, texture function) used becomes a call of a lookup compiled for that state
     (softgl.compile.lookups: filters, wrap modes, LOD clamps and anisotropy are constants
     there); texel data stays a runtime argument, as pointers. ``n_params``: how many
@@ -181,10 +180,7 @@ def generate(nodes: list, outputs: list[int], sampler_states: list, n_params=(0,
     ins = [i for i in order if kind[i] == "in"]
     samp_args = [f"T{k}" for k in range(len(sampler_states))]
     for slot, fn in sorted(used_lookups):
-        ints, floats = sampler_states[slot]
-        fl = ", ".join(repr(float(v)) for v in floats)
-        ints = [0 if k in (I_Q, I_NLEVELS) else int(v) for k, v in enumerate(ints)]  # run time (lookups.py)
-        lines_mod.append(f"L{slot}_{fn} = lookup_function({fn!r}, {ints!r}, [{fl}])")
+        lines_mod.append(f"L{slot}_{fn} = lookup_function({fn!r}, {sampler_states[slot]!r})")
     args = (["qx", "qy", "qtri", "vert", "edge", "area2", "zs", "inv_w", "front", "smooth", "flat",
              "prov", "P4", "P8"] + samp_args + ["color", "zout", "counts"])
     # Per quad, values that cross a level (inputs, derivatives and exports) live in

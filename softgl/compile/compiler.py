@@ -19,9 +19,7 @@ code beside it.
 from __future__ import annotations
 
 import hashlib
-import importlib.util
 import inspect
-import os
 import sys
 import time
 import traceback
@@ -35,6 +33,7 @@ from ..caches import cache_root
 from ..glsl import _trace
 from ..glsl._trace import Unsupported, traceable
 from ..glsl.derivatives import check_precision, derivative_precision
+from ..texture import specialize
 from . import codegen, lookups, runtime
 from .sym import B, F4, F8, Graph, Sym
 
@@ -98,44 +97,27 @@ def _where(exc: BaseException, fn) -> str:
     return f"{f}:{lineno}: {linecache.getline(f, lineno).strip()}"
 
 
-def _digest(prefix: str) -> str:
-    """Hash of what a generated module of kind ``prefix`` runs besides its own source.
+def _digest() -> str:
+    """Hash of what a generated fragment kernel runs besides its own source.
 
-    numba's cache sees only the generated file, not the softgl code it calls or inlines,
-    so that code's source is part of the key. Lookups ("tex") do not depend on the
-    kernel generator, so changing it does not recompile every sampler state.
+    numba's cache sees only the generated file, not the softgl code it calls, so that
+    code's source is part of the key (the lookups it calls have their own key, see
+    lookups.dependencies_digest).
     """
-    if prefix not in _DIGESTS:
-        from ..texture import kernels
-        h = hashlib.sha256(numba.__version__.encode() + np.__version__.encode())
-        deps = (runtime, kernels, lookups) + ((sys.modules[codegen.__name__],) if prefix == "fs" else ())
-        for mod in deps:
+    if not _DIGESTS:
+        h = hashlib.sha256(lookups.dependencies_digest().encode())
+        for mod in (runtime, sys.modules[codegen.__name__]):
             h.update(Path(mod.__file__).read_bytes())
-        _DIGESTS[prefix] = h.hexdigest()
-    return _DIGESTS[prefix]
+        _DIGESTS.append(h.hexdigest())
+    return _DIGESTS[0]
 
 
-_LOADED: dict[str, object] = {}
-_DIGESTS: dict[str, str] = {}
+_DIGESTS: list[str] = []
 
 
 def load_module(src: str, prefix: str):
     """Write ``src`` to the cache folder (keyed by its hash) and import it, once per process."""
-    key = prefix + "_" + hashlib.sha256((_digest(prefix) + src).encode()).hexdigest()[:24]
-    if key in _LOADED:
-        return _LOADED[key]
-    path = cache_dir() / f"{key}.py"
-    if not path.exists() or path.read_text() != src:
-        tmp = path.with_suffix(f".tmp{os.getpid()}")
-        tmp.write_text(src)
-        os.replace(tmp, path)
-    name = f"softgl_kernels.{key}"
-    spec = importlib.util.spec_from_file_location(name, path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[name] = mod
-    spec.loader.exec_module(mod)
-    _LOADED[key] = mod
-    return mod
+    return specialize.load_source(src, prefix, _digest())
 
 
 _POOLS: dict = {}                     # thread count -> ThreadPoolExecutor
@@ -232,7 +214,7 @@ class FragmentCompiler:
         else:
             prov = np.zeros(len(tri), np.int64)
             flat = np.zeros((1, 1), np.float32)
-        samp = [runtime.sampler_pointers(s) for s in g.samplers]
+        samp = [lookups.sampler_pointers(s) for s in g.samplers]
         p4 = np.asarray(g.params[F4], np.float32)
         p8 = np.asarray(g.params[F8], np.float64)
         started = time.perf_counter()

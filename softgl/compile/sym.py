@@ -77,10 +77,9 @@ class Graph:
         return len(self.samplers) - 1
 
     def sampler_states(self) -> list:
-        """The packed (ints, floats) state of each slot (kernels.pack, with its texel offset)."""
-        from ..texture.kernels import with_offset
-        return [(with_offset(s.state[0], o) if any(o) else s.state[0], s.state[1])
-                for s, o in zip(self.samplers, self.sampler_offsets)]
+        """The state of each slot (lookups.slot_spec, with its texel offset)."""
+        from .lookups import slot_spec
+        return [slot_spec(s, o) for s, o in zip(self.samplers, self.sampler_offsets)]
 
     def cast(self, i: int, dtype: str) -> int:
         src = self.nodes[i]

@@ -9,7 +9,6 @@ naming the filter and the missing levels (GL would silently return (0, 0, 0, 1))
 from __future__ import annotations
 
 from ..enums import NAMES
-from .kernels import pack
 from .mipmaps import full_chain_length
 from .sampler import Sampler
 from .textures import Texture2D, TextureCube
@@ -40,7 +39,6 @@ class _BoundSampler:
                 f"sg.Sampler(min_filter=sg.LINEAR) for a texture without mipmaps")
         self.texture, self.sampler = texture, sampler
         self.last_level = min(texture.n_levels - 1, sampler.max_level)
-        self.state = pack(texture, sampler, self.last_level)
         self.lookups = 0
 
     def __repr__(self):

@@ -36,7 +36,7 @@ def _fetch(tex, image, w, i, j, border):
     """Texels (i, j) of per-lookup image ``image`` (face * n_levels + level); BORDER reads border."""
     outside = (i == BORDER) | (j == BORDER)
     rows = tex.offsets[image] + np.where(outside, 0, j * w + i)
-    return np.where(outside[:, None], border, tex.data[rows])
+    return np.where(outside[:, None], border, tex.fetch(rows))
 
 
 def _texel(tex, smp, face, level, i, j, w, h, border):

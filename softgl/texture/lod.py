@@ -16,13 +16,20 @@ as Mesa llvmpipe does: 0.5 * fastlog2(rho^2), with fastlog2(m 2**e) = e + (m - 1
 lp_build_lod_selector in lp_bld_sample.c squares rho, takes fastlog2 and halves it).
 Squaring first halves the error of the linear pieces: |0.5 fastlog2(rho^2) - log2(rho)|
 <= 0.043, where fastlog2(rho) would be off by up to 0.086.
+
+Each numpy function ``x`` has its scalar numba twin ``x_numba`` below it (one lookup's
+values, the same float32 operations in the same order); the generated sampling kernels
+(``specialize``) call the twins with the sampler state as literals.
 """
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
 from ..enums import (LINEAR, LINEAR_MIPMAP_LINEAR, LINEAR_MIPMAP_NEAREST, NEAREST_MIPMAP_LINEAR,
                      NEAREST_MIPMAP_NEAREST)
+from ..numba_config import njit
 from .sampler import MAX_TEXTURE_LOD_BIAS, Sampler
 
 F32 = np.float32
@@ -37,6 +44,16 @@ def fastlog2(x: np.ndarray) -> np.ndarray:
         return np.where(np.isfinite(x) & (x > 0), approx, np.log2(x)).astype(F32)
 
 
+@njit
+def _exact_log2_numba(x):
+    """float32 log2, correctly rounded from float64 (log2's values for 0, negative, NaN)."""
+    if x == 0:
+        return np.float32(-math.inf)
+    if x < 0 or x != x:
+        return np.float32(np.nan)
+    return np.float32(math.log2(np.float64(x)))
+
+
 def log2(rho: np.ndarray, approximate: bool = False) -> np.ndarray:
     """lambda_base = log2(rho), float32 correctly rounded; ``approximate``: llvmpipe's
     0.5 * fastlog2(rho * rho) (see the module docstring)."""
@@ -44,6 +61,18 @@ def log2(rho: np.ndarray, approximate: bool = False) -> np.ndarray:
         if not approximate:
             return np.log2(rho.astype(np.float64)).astype(F32)
         return (F32(0.5) * fastlog2((rho * rho).astype(F32))).astype(F32)
+
+
+@njit
+def log2_numba(rho, approximate):
+    """:func:`log2` of one float32 rho."""
+    if not approximate:
+        return _exact_log2_numba(rho)
+    x = rho * rho
+    if x > 0 and x < math.inf:
+        m, e = math.frexp(x)
+        return np.float32(0.5) * (np.float32(e - 1) + (np.float32(m) * np.float32(2) - np.float32(1)))
+    return np.float32(0.5) * _exact_log2_numba(x)
 
 
 def scale_factor(dudx, dvdx, dudy, dvdy, max_anisotropy: float):
@@ -65,6 +94,26 @@ def scale_factor(dudx, dvdx, dudy, dvdy, max_anisotropy: float):
         return (pmax / n).astype(F32), n, major_x
 
 
+@njit
+def scale_factor_numba(dudx, dvdx, dudy, dvdy, max_anisotropy):
+    """:func:`scale_factor` of one lookup (float32 scalars): (rho, N, major_x)."""
+    one = np.float32(1)
+    px = np.float32(math.sqrt(dudx * dudx + dvdx * dvdx))
+    py = np.float32(math.sqrt(dudy * dudy + dvdy * dvdy))
+    major_x = px > py
+    pmax, pmin = (px, py) if major_x else (py, px)
+    if max_anisotropy <= 1:
+        return pmax, one, major_x
+    n = one
+    if pmax > 0:
+        ratio = np.float32(np.ceil(pmax / pmin))
+        cap = np.float32(math.floor(max_anisotropy))
+        n = cap if ratio > cap else ratio
+        if n != n:
+            n = one
+    return pmax / n, n, major_x
+
+
 def final_lambda(lam_base: np.ndarray, smp: Sampler, bias: np.ndarray) -> np.ndarray:
     """Eq. 8.6: add the clamped total bias, then clamp to [min_lod, max_lod]."""
     with np.errstate(all="ignore"):
@@ -73,6 +122,17 @@ def final_lambda(lam_base: np.ndarray, smp: Sampler, bias: np.ndarray) -> np.nda
         b = np.where(np.isnan(b), F32(0), b)
         lam = lam_base + b
         return np.minimum(np.maximum(lam, F32(smp.min_lod)), F32(smp.max_lod)).astype(F32)
+
+
+@njit
+def final_lambda_numba(lam_base, bias, lod_bias, min_lod, max_lod):
+    """:func:`final_lambda` of one lookup; the sampler's lod_bias, min_lod, max_lod as float32."""
+    if lam_base != lam_base:
+        lam_base = np.float32(0)
+    b = min(max(lod_bias + bias, np.float32(-MAX_TEXTURE_LOD_BIAS)), np.float32(MAX_TEXTURE_LOD_BIAS))
+    if b != b:
+        b = np.float32(0)
+    return min(max(lam_base + b, min_lod), max_lod)
 
 
 def mip_plan(lam: np.ndarray, smp: Sampler, q: int):
@@ -101,4 +161,27 @@ def mip_plan(lam: np.ndarray, smp: Sampler, q: int):
         d1 = np.where(top, q, np.where(blend, base + fl.astype(np.int64), base))
         d2 = np.where(blend, d1 + 1, d1)
         frac = np.where(blend, lam - fl, F32(0)).astype(F32)
+    return linear, d1, d2, frac
+
+
+@njit
+def mip_plan_numba(lam, min_filter, mag_filter, mag_threshold, base, q):
+    """:func:`mip_plan` of one lambda, the sampler's filters, c and base level given."""
+    mag = lam <= mag_threshold
+    filt = mag_filter if mag else min_filter
+    linear = filt == LINEAR or filt == LINEAR_MIPMAP_NEAREST or filt == LINEAR_MIPMAP_LINEAR
+    safe = min(max(lam, np.float32(0)), np.float32(q + 1))
+    d1, d2, frac = base, base, np.float32(0)
+    if min_filter == NEAREST_MIPMAP_NEAREST or min_filter == LINEAR_MIPMAP_NEAREST:
+        if not (mag or lam <= np.float32(0.5)):
+            d1 = min(base + int(math.ceil(np.float64(safe) + 0.5)) - 1, q)
+            d2 = d1
+    elif (min_filter == NEAREST_MIPMAP_LINEAR or min_filter == LINEAR_MIPMAP_LINEAR) and not mag:
+        if np.float32(base) + lam >= np.float32(q):
+            d1, d2 = q, q
+        else:
+            fl = np.float32(math.floor(safe))
+            d1 = base + int(fl)
+            d2 = d1 + 1
+            frac = lam - fl
     return linear, d1, d2, frac

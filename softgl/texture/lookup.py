@@ -1,7 +1,7 @@
 """GLSL texture lookup functions (GLSL 4.60 §8.9; GL 4.6 §8.13-§8.15), the public entry.
 
 Arguments are checked here only; the sampling itself runs on the numba fast path
-(``kernels``) or, under ``use_backend("numpy")``, the reference path
+(``specialize``: a generated kernel per sampler state) or, under ``use_backend("numpy")``, the reference path
 (``filter_reference``). Shapes: P (..., 2) for sampler2D, (..., 3) for samplerCube, float;
 lod / bias per element (..., 1) or a Python float; results (..., 4) float32.
 """
@@ -12,11 +12,8 @@ import numpy as np
 from ..glsl._trace import traceable
 from ..glsl.derivatives import dFdxCoarse, dFdyCoarse, in_fragment_stage
 from ..numba_config import current_backend
-from . import filter_reference, kernels
+from . import filter_reference, specialize
 from .binding import _BoundSampler, sampler2D
-
-_EMPTY_GRADS = np.zeros((0, 0), np.float32)
-
 
 def _check_sampler(s) -> int:
     if not isinstance(s, _BoundSampler):
@@ -36,8 +33,9 @@ def _coords(name: str, s, P) -> np.ndarray:
     return a.astype(np.float32, copy=False)
 
 
-def _per_element(name: str, value, shape) -> np.ndarray:
-    """A (..., 1) array or float broadcast to the lookups' batch shape, float32 flat."""
+def _per_element(name: str, value, shape, compact: bool = False) -> np.ndarray:
+    """A (..., 1) array or float broadcast to the lookups' batch shape, float32 flat; with
+    ``compact``, one value stays one element (the fast path reads it for every lookup)."""
     a = np.asarray(value)
     if a.dtype.kind not in "fiu":
         raise TypeError(f"{name}: expected a float or a numeric (..., 1) array, got dtype {a.dtype}")
@@ -48,6 +46,8 @@ def _per_element(name: str, value, shape) -> np.ndarray:
     except ValueError:
         raise ValueError(f"{name}: shape {a.shape} does not broadcast against the coordinates' "
                          f"batch shape {shape}") from None
+    if compact and a.size == 1:
+        return a.astype(np.float32).reshape(1)
     return np.ascontiguousarray(b, np.float32).reshape(-1)
 
 
@@ -55,21 +55,21 @@ def _run(s, P, lod=None, dpdx=None, dpdy=None, bias=None, offset=(0, 0)) -> np.n
     batch = P.shape[:-1]
     coords = np.ascontiguousarray(P.reshape(-1, P.shape[-1]))
     n = len(coords)
-    bias = np.zeros(n, np.float32) if bias is None else _per_element("bias", bias, batch)
-    lod = None if lod is None else _per_element("lod", lod, batch)
-    flat = [None if d is None else np.broadcast_to(d, P.shape).reshape(-1, P.shape[-1]).astype(np.float32)
-            for d in (dpdx, dpdy)]
+    fast = current_backend() != "numpy"
+    bias = np.zeros(1 if fast else n, np.float32) if bias is None else _per_element("bias", bias, batch, fast)
+    lod = None if lod is None else _per_element("lod", lod, batch, fast)
     s.lookups += n
-    if current_backend() == "numpy":
-        out = filter_reference.sample(s.texture, s.sampler, coords, lod, flat[0], flat[1], bias, offset)
+    if fast and dpdx is not None and dpdx.size == dpdy.size == P.shape[-1]:
+        grads = np.concatenate([dpdx.reshape(1, -1), dpdy.reshape(1, -1)], axis=1).astype(np.float32)
     else:
-        out = np.empty((n, 4), np.float32)
-        grads = _EMPTY_GRADS if lod is not None else np.ascontiguousarray(np.concatenate(flat, axis=1))
-        lods = lod if lod is not None else np.zeros(0, np.float32)
-        ints, floats = s.state
-        ints = kernels.with_offset(ints, offset) if any(offset) else ints
-        kernels.sample_kernel(s.texture.data, s.texture.offsets, s.texture.sizes, ints, floats,
-                              coords, lods, grads, bias, out)
+        flat = [None if d is None else np.broadcast_to(d, P.shape).reshape(-1, P.shape[-1]).astype(np.float32)
+                for d in (dpdx, dpdy)]
+        if not fast:
+            out = filter_reference.sample(s.texture, s.sampler, coords, lod, flat[0], flat[1], bias, offset)
+            return out.reshape(batch + (4,))
+        grads = None if lod is not None else np.ascontiguousarray(np.concatenate(flat, axis=1))
+    out = np.empty((n, 4), np.float32)
+    specialize.sample(s, coords, lod, grads, bias, out, offset)
     return out.reshape(batch + (4,))
 
 
@@ -240,7 +240,7 @@ def _fetch(s, name, ij, lod, offset) -> np.ndarray:
     inside = (i >= 0) & (i < w) & (j >= 0) & (j < h)
     rows = s.texture.offsets[d] + np.where(inside, j * w + i, 0)
     s.lookups += inside.size
-    return np.where(inside[..., None], s.texture.data[rows], np.float32(0)).astype(np.float32)
+    return np.where(inside[..., None], s.texture.fetch(rows), np.float32(0)).astype(np.float32)
 
 
 def textureSize(s, lod) -> np.ndarray:  # noqa: N802

@@ -1,9 +1,11 @@
 """Texture objects: Texture2D and TextureCube (GL 4.6 §8.5, §8.13, §8.14.4).
 
-Texels are stored as GL stores them (row 0 is t = 0) and decoded once into one
-contiguous float32 RGBA buffer, ``data`` (total_texels, 4), that both sampling paths
-read: image ``k = face * n_levels + level`` starts at row ``offsets[k]`` and is
+Texels are stored as GL stores them (row 0 is t = 0), in their uploaded format
+(``formats``: unorm8 packed one word per texel, the others (texels, channels)), in one
+contiguous buffer, ``texels``, that both sampling paths read and decode at the tap:
+image ``k = face * n_levels + level`` starts at row ``offsets[k]`` and is
 ``sizes[level] = (width, height)``, row-major (texel (i, j) at ``offsets[k] + j * w + i``).
+An RGBA8 texture takes 4 bytes a texel, an R8 mask one.
 """
 from __future__ import annotations
 
@@ -32,22 +34,25 @@ class _Texture:
         fmt = arrays[0][1]
         if any(f != fmt for _, f in arrays):
             raise ValueError(f"{name}: every level must have the format of level 0 ({fmt})")
-        decoded = [self._check_faces(name, fmt.decode(a)) for a, _ in arrays]
-        check_chain(name, [(lv.shape[-2], lv.shape[-3]) for lv in decoded])
+        stored = [fmt.encode(self._check_faces(name, a)) for a, _ in arrays]
+        check_chain(name, [(lv.shape[ndim - 2], lv.shape[ndim - 3]) for lv in stored])
         if mipmaps:
-            h, w = decoded[0].shape[-3:-1]
-            while len(decoded) < full_chain_length(w, h):
-                nxt = np.stack([downsample(f) for f in decoded[-1].reshape((-1,) + decoded[-1].shape[-3:])])
+            h, w = stored[0].shape[ndim - 3:ndim - 1]
+            decoded = fmt.decode_stored(stored[0])
+            while len(stored) < full_chain_length(w, h):
+                nxt = np.stack([downsample(f) for f in decoded.reshape((-1,) + decoded.shape[-3:])])
                 nxt = smooth(nxt) if smooth else nxt
-                decoded.append(fmt.store(nxt.reshape(decoded[-1].shape[:-3] + nxt.shape[1:])))
+                q = fmt.quantize(nxt.reshape(decoded.shape[:-3] + nxt.shape[1:]))
+                stored.append(fmt.encode(q))
+                decoded = fmt.decode(q)
         self.format = fmt
-        self.n_levels = len(decoded)
-        self.sizes = np.array([(lv.shape[-2], lv.shape[-3]) for lv in decoded], np.int64)
-        per_face = [lv.reshape((self.faces, -1, 4)) for lv in decoded]   # [level][face]
+        self.n_levels = len(stored)
+        self.sizes = np.array([(lv.shape[ndim - 2], lv.shape[ndim - 3]) for lv in stored], np.int64)
+        per_face = [lv.reshape((self.faces, -1) + lv.shape[ndim - 1:]) for lv in stored]   # [level][face]
         blocks = [per_face[d][f] for f in range(self.faces) for d in range(self.n_levels)]
         counts = np.array([len(b) for b in blocks], np.int64)
         self.offsets = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
-        self.data = np.ascontiguousarray(np.concatenate(blocks), np.float32)
+        self.texels = np.ascontiguousarray(np.concatenate(blocks))
 
     @staticmethod
     def _check_faces(name, level):
@@ -56,7 +61,7 @@ class _Texture:
     def storage(self) -> dict[str, np.ndarray]:
         """The texture as plain arrays (its format as a string), for :meth:`from_storage`; e.g. to cache on disk."""
         fmt = self.format
-        return {"data": self.data, "sizes": self.sizes, "offsets": self.offsets,
+        return {"texels": self.texels, "sizes": self.sizes, "offsets": self.offsets,
                 "format": np.array(f"{np.dtype(fmt.dtype).str},{fmt.channels},{int(fmt.srgb)}")}
 
     @classmethod
@@ -65,13 +70,15 @@ class _Texture:
         dtype, channels, srgb = str(storage["format"]).split(",")
         tex = cls.__new__(cls)
         tex.format = Format(np.dtype(dtype), int(channels), bool(int(srgb)))
-        tex.data = np.ascontiguousarray(storage["data"], np.float32)
+        tex.texels = np.ascontiguousarray(storage["texels"])
         tex.sizes = np.ascontiguousarray(storage["sizes"], np.int64)
         tex.offsets = np.ascontiguousarray(storage["offsets"], np.int64)
         tex.n_levels = len(tex.sizes)
-        if len(tex.offsets) != tex.faces * tex.n_levels or tex.data.ndim != 2 or tex.data.shape[1] != 4:
-            raise ValueError(f"storage: {len(tex.offsets)} images of {tex.data.shape} texels do not make "
-                             f"a {cls.__name__} of {tex.n_levels} levels")
+        want = tex.format.encode(np.zeros((1, tex.format.channels), tex.format.dtype))
+        if (len(tex.offsets) != tex.faces * tex.n_levels or tex.texels.dtype != want.dtype
+                or tex.texels.shape[1:] != want.shape[1:]):
+            raise ValueError(f"storage: {len(tex.offsets)} images of {tex.texels.shape} {tex.texels.dtype} "
+                             f"texels do not make a {cls.__name__} of {tex.n_levels} levels")
         return tex
 
     @property
@@ -83,10 +90,24 @@ class _Texture:
         return int(self.sizes[0, 1])
 
     def level(self, d: int, face: int = 0) -> np.ndarray:
-        """Level ``d`` (of ``face``) as a (height, width, 4) float32 view, row 0 = t = 0."""
+        """Level ``d`` (of ``face``) decoded, (height, width, 4) float32, row 0 = t = 0."""
         w, h = self.sizes[d]
         k = self.offsets[face * self.n_levels + d]
-        return self.data[k:k + w * h].reshape(h, w, 4)
+        return self.format.decode_stored(self.texels[k:k + w * h]).reshape(h, w, 4)
+
+    def fetch(self, rows: np.ndarray) -> np.ndarray:
+        """Texels ``rows`` of the store (image offset + j * w + i), decoded: (..., 4) float32."""
+        return self.format.decode_stored(self.texels[rows])
+
+    @property
+    def data(self) -> np.ndarray:
+        """Every texel decoded, (total texels, 4) float32, in the order of ``texels`` (a copy)."""
+        return self.format.decode_stored(self.texels)
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes the texel store takes."""
+        return int(self.texels.nbytes)
 
     def _repr_png_(self) -> bytes:
         """Level 0 as PNG bytes, so Jupyter shows a texture as its image."""

@@ -64,7 +64,6 @@ def test_fastlog2_is_exact_at_powers_of_two_and_linear_between():
 
 @given(rho=st.floats(0, float(np.float32(1e30)), width=32) | st.sampled_from([np.inf, np.nan, 2.0 ** -140, 2.0 ** -149]))
 def test_approximate_log2_on_both_paths(rho):
-    from softgl.texture import kernels
     ref = lod.log2(np.float32([rho]), approximate=True)[0]
-    fast = kernels._log2(np.float32(rho), True)
+    fast = lod.log2_numba(np.float32(rho), True)
     assert np.float32(fast).tobytes() == ref.tobytes()

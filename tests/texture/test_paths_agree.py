@@ -1,7 +1,7 @@
 """The numba fast path and the numpy reference agree bit for bit, on random inputs, in every mode.
 
-Tolerance: none (assert_array_equal); both evaluate the same float32 operations in the
-same order, with log2 correctly rounded from float64.
+Tolerance: none (the float32 bits, so -0.0 and 0.0 differ); both evaluate the same float32
+operations in the same order, with log2 correctly rounded from float64.
 """
 import os
 import subprocess
@@ -45,7 +45,7 @@ def test_fast_path_matches_reference(smp, seed, cube, grad):
     else:
         lod = rng.uniform(-2, 6, (n, 1)).astype(np.float32)
         fast, ref = both(lambda: sg.textureLod(s, P, lod))
-    np.testing.assert_array_equal(fast, ref)
+    np.testing.assert_array_equal(fast.view(np.uint32), ref.view(np.uint32))
 
 
 def test_nan_and_inf_inputs_are_defined_on_both_paths():
@@ -56,7 +56,7 @@ def test_nan_and_inf_inputs_are_defined_on_both_paths():
     for s, P in ((sg.sampler2D(TEX2D, smp), P2), (sg.samplerCube(CUBE, smp), P3)):
         for call in (lambda: sg.textureGrad(s, P, P, P[::-1]), lambda: sg.textureLod(s, P, P[:, :1])):
             fast, ref = both(call)
-            np.testing.assert_array_equal(fast, ref)
+            np.testing.assert_array_equal(fast.view(np.uint32), ref.view(np.uint32))
             assert np.isfinite(fast).all()
 
 
