@@ -36,6 +36,29 @@ def threading_summary() -> dict:
             "threads": numba.get_num_threads(), "jit_disabled": bool(numba.config.DISABLE_JIT)}
 
 
+_POOLS: dict = {}                     # thread count -> ThreadPoolExecutor
+
+
+def run_chunks(kernel, start: int, n: int, args: tuple):
+    """``kernel(lo, hi, *args)`` over [start, n) in chunks, on numba.get_num_threads() threads.
+
+    The kernel is nogil, so Python threads run it in parallel. They replace a numba
+    ``prange`` kernel, whose parfor compilation costs 1.5-3.5 s per kernel; one Python
+    call per chunk costs microseconds. Eight chunks per thread balance uneven work.
+    """
+    threads = numba.get_num_threads()
+    if threads == 1 or n - start < 256:
+        kernel(start, n, *args)
+        return
+    if threads not in _POOLS:
+        from concurrent.futures import ThreadPoolExecutor
+        _POOLS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="softgl-shade")
+    step = -(-(n - start) // (8 * threads))
+    jobs = [_POOLS[threads].submit(kernel, lo, min(n, lo + step), *args) for lo in range(start, n, step)]
+    for job in jobs:
+        job.result()
+
+
 BACKENDS = ("numba", "numpy")
 _backend: contextvars.ContextVar[str] = contextvars.ContextVar("softgl_backend", default="numba")
 

@@ -26,13 +26,13 @@ import traceback
 import warnings
 from pathlib import Path
 
-import numba
 import numpy as np
 
 from ..caches import cache_root
 from ..glsl import _trace
 from ..glsl._trace import Unsupported, traceable
 from ..glsl.derivatives import check_precision, derivative_precision
+from ..numba_config import run_chunks
 from ..texture import specialize
 from . import codegen, lookups, runtime
 from .sym import B, F4, F8, Graph, Sym
@@ -118,29 +118,6 @@ _DIGESTS: list[str] = []
 def load_module(src: str, prefix: str):
     """Write ``src`` to the cache folder (keyed by its hash) and import it, once per process."""
     return specialize.load_source(src, prefix, _digest())
-
-
-_POOLS: dict = {}                     # thread count -> ThreadPoolExecutor
-
-
-def run_chunks(kernel, start: int, n: int, args: tuple):
-    """``kernel(lo, hi, *args)`` over [start, n) in chunks, on numba.get_num_threads() threads.
-
-    The kernel is nogil, so Python threads run it in parallel. They replace a numba
-    ``prange`` kernel, whose parfor compilation took 1.5-3.5 s per shader; one Python
-    call per chunk costs microseconds. Eight chunks per thread balance uneven quads.
-    """
-    threads = numba.get_num_threads()
-    if threads == 1 or n - start < 256:
-        kernel(start, n, *args)
-        return
-    if threads not in _POOLS:
-        from concurrent.futures import ThreadPoolExecutor
-        _POOLS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="softgl-shade")
-    step = -(-(n - start) // (8 * threads))
-    jobs = [_POOLS[threads].submit(kernel, lo, min(n, lo + step), *args) for lo in range(start, n, step)]
-    for job in jobs:
-        job.result()
 
 
 class FragmentCompiler:

@@ -25,7 +25,7 @@ F32 = np.float32
 U_LIMIT = F32(2.0 ** 30)
 
 
-def _texel_space(x: np.ndarray, size: np.ndarray, offset: int = 0) -> np.ndarray:
+def texel_space(x: np.ndarray, size: np.ndarray, offset: int = 0) -> np.ndarray:
     with np.errstate(all="ignore"):
         x = np.where(np.isnan(x), F32(0), x)
         u = np.clip(x * size.astype(F32), -U_LIMIT, U_LIMIT)
@@ -39,7 +39,7 @@ def _fetch(tex, image, w, i, j, border):
     return np.where(outside[:, None], border, tex.fetch(rows))
 
 
-def _texel(tex, smp, face, level, i, j, w, h, border):
+def tap(tex, smp, face, level, i, j, w, h, border):
     """One tap (i, j) per lookup, wrapped (Table 8.20) or folded across cube faces."""
     if tex.faces == 1 or not smp.seamless:
         return _fetch(tex, face * tex.n_levels + level, w,
@@ -60,17 +60,17 @@ def _texel(tex, smp, face, level, i, j, w, h, border):
 def sample_level(tex, smp, face, level, s, t, linear, border, offset=(0, 0)):
     """tau of one level per lookup: NEAREST or LINEAR where ``linear`` (§8.14.2), (n, 4)."""
     w, h = tex.sizes[level, 0], tex.sizes[level, 1]
-    u, v = _texel_space(s, w, offset[0]), _texel_space(t, h, offset[1])
+    u, v = texel_space(s, w, offset[0]), texel_space(t, h, offset[1])
     with np.errstate(all="ignore"):
         ni, nj = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
         if tex.faces == 6 and smp.seamless:                     # NEAREST: CLAMP_TO_EDGE
             ni, nj = np.clip(ni, 0, w - 1), np.clip(nj, 0, h - 1)
-        nearest = _texel(tex, smp, face, level, ni, nj, w, h, border)
+        nearest = tap(tex, smp, face, level, ni, nj, w, h, border)
         u0, v0 = u - F32(0.5), v - F32(0.5)
         fu, fv = np.floor(u0), np.floor(v0)
         a, b = (u0 - fu)[:, None], (v0 - fv)[:, None]
     i0, j0 = fu.astype(np.int64), fv.astype(np.int64)
-    t00, t10, t01, t11 = (_texel(tex, smp, face, level, i0 + di, j0 + dj, w, h, border)
+    t00, t10, t01, t11 = (tap(tex, smp, face, level, i0 + di, j0 + dj, w, h, border)
                           for di, dj in ((0, 0), (1, 0), (0, 1), (1, 1)))
     one = F32(1)
     bilinear = (one - a) * (one - b) * t00 + a * (one - b) * t10 + (one - a) * b * t01 + a * b * t11

@@ -135,32 +135,35 @@ def final_lambda_numba(lam_base, bias, lod_bias, min_lod, max_lod):
     return min(max(lam_base + b, min_lod), max_lod)
 
 
-def mip_plan(lam: np.ndarray, smp: Sampler, q: int):
+def mip_plan(lam: np.ndarray, smp: Sampler, q: int, magnification: bool = True):
     """§8.14.3 / §8.15: (linear, d1, d2, frac) per lookup.
 
     ``linear``: bilinear (else nearest) within a level; levels d1 and d2 are blended as
     (1 - frac) * tau(d1) + frac * tau(d2) (d1 = d2, frac = 0 for a single level). ``q``
-    is the last usable level, min(base + levels - 1, max_level).
+    is the last usable level, min(base + levels - 1, max_level). ``magnification=False``
+    plans the minification filter at every lambda (no test against c; for the verifier's
+    bounds, which may be float64). frac has lam's dtype.
     """
     base = smp.base_level
     safe = np.clip(lam, F32(0), F32(q + 1))       # integer conversions only where used
-    mag = lam <= F32(smp.mag_threshold)
+    mag = lam <= F32(smp.mag_threshold) if magnification else np.zeros(lam.shape, bool)
     filt = np.where(mag, smp.mag_filter, smp.min_filter)
     linear = np.isin(filt, (LINEAR, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR))
     d1 = np.full(lam.shape, base, np.int64)
     d2 = d1.copy()
-    frac = np.zeros(lam.shape, F32)
+    frac = np.zeros(lam.shape, lam.dtype)
     if smp.min_filter in (NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST):
         # ceil(lambda + 1/2) in float64, where the sum is exact (float32 would round at d + 1/2).
         near = np.minimum(base + np.ceil(safe.astype(np.float64) + 0.5).astype(np.int64) - 1, q)
         d1 = d2 = np.where(mag | (lam <= F32(0.5)), base, near)
     elif smp.min_filter in (NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR):
-        top = ~mag & (F32(base) + lam >= F32(q))
+        # safe for lam: the same where minified (lam > c >= 0), and the verifier's rule below 0
+        top = ~mag & (F32(base) + safe >= F32(q))
         fl = np.floor(safe)
         blend = ~mag & ~top
         d1 = np.where(top, q, np.where(blend, base + fl.astype(np.int64), base))
         d2 = np.where(blend, d1 + 1, d1)
-        frac = np.where(blend, lam - fl, F32(0)).astype(F32)
+        frac = np.where(blend, safe - fl, lam.dtype.type(0))
     return linear, d1, d2, frac
 
 
@@ -177,11 +180,11 @@ def mip_plan_numba(lam, min_filter, mag_filter, mag_threshold, base, q):
             d1 = min(base + int(math.ceil(np.float64(safe) + 0.5)) - 1, q)
             d2 = d1
     elif (min_filter == NEAREST_MIPMAP_LINEAR or min_filter == LINEAR_MIPMAP_LINEAR) and not mag:
-        if np.float32(base) + lam >= np.float32(q):
+        if np.float32(base) + safe >= np.float32(q):
             d1, d2 = q, q
         else:
             fl = np.float32(math.floor(safe))
             d1 = base + int(fl)
             d2 = d1 + 1
-            frac = lam - fl
+            frac = safe - fl
     return linear, d1, d2, frac

@@ -15,14 +15,14 @@ from ..numba_config import current_backend
 from . import filter_reference, specialize
 from .binding import _BoundSampler, sampler2D
 
-def _check_sampler(s) -> int:
+def check_sampler(s) -> int:
     if not isinstance(s, _BoundSampler):
         raise TypeError(f"sampler: expected a sampler2D or samplerCube, got {type(s).__name__}")
     return 2 if isinstance(s, sampler2D) else 3
 
 
-def _coords(name: str, s, P) -> np.ndarray:
-    dim = _check_sampler(s)
+def coordinates(name: str, s, P) -> np.ndarray:
+    dim = check_sampler(s)
     a = np.asarray(P)
     if a.dtype.kind != "f":
         raise TypeError(f"{name}: texture coordinates must be floating point, got {a.dtype} "
@@ -33,7 +33,7 @@ def _coords(name: str, s, P) -> np.ndarray:
     return a.astype(np.float32, copy=False)
 
 
-def _per_element(name: str, value, shape, compact: bool = False) -> np.ndarray:
+def per_element(name: str, value, shape, compact: bool = False) -> np.ndarray:
     """A (..., 1) array or float broadcast to the lookups' batch shape, float32 flat; with
     ``compact``, one value stays one element (the fast path reads it for every lookup)."""
     a = np.asarray(value)
@@ -56,8 +56,8 @@ def _run(s, P, lod=None, dpdx=None, dpdy=None, bias=None, offset=(0, 0)) -> np.n
     coords = np.ascontiguousarray(P.reshape(-1, P.shape[-1]))
     n = len(coords)
     fast = current_backend() != "numpy"
-    bias = np.zeros(1 if fast else n, np.float32) if bias is None else _per_element("bias", bias, batch, fast)
-    lod = None if lod is None else _per_element("lod", lod, batch, fast)
+    bias = np.zeros(1 if fast else n, np.float32) if bias is None else per_element("bias", bias, batch, fast)
+    lod = None if lod is None else per_element("lod", lod, batch, fast)
     s.lookups += n
     if fast and dpdx is not None and dpdx.size == dpdy.size == P.shape[-1]:
         grads = np.concatenate([dpdx.reshape(1, -1), dpdy.reshape(1, -1)], axis=1).astype(np.float32)
@@ -87,7 +87,7 @@ def texture(s, P, bias=None) -> np.ndarray:
     (GL 4.6 §8.14.1), one per quad (dFdxCoarse / dFdyCoarse, as llvmpipe's per-quad LOD,
     whatever the draw's derivative precision), level-of-detail 0 elsewhere (as in a
     vertex shader)."""
-    return _implicit(s, _coords("P", s, P), bias, (0, 0))
+    return _implicit(s, coordinates("P", s, P), bias, (0, 0))
 
 
 def _implicit(s, P, bias, offset):
@@ -102,14 +102,14 @@ def textureOffset(s, P, offset, bias=None) -> np.ndarray:  # noqa: N802
     """GLSL textureOffset(sampler2D, P, ivec2 offset [, bias]): texture() with (du, dv) =
     offset added to u, v at every level (GL 4.6 §8.14.2); lambda is texture()'s."""
     offset = texel_offset("textureOffset", s, offset)
-    return _implicit(s, _coords("P", s, P), bias, offset)
+    return _implicit(s, coordinates("P", s, P), bias, offset)
 
 
 @traceable
 def textureLodOffset(s, P, lod, offset) -> np.ndarray:  # noqa: N802
     """GLSL textureLodOffset(sampler2D, P, lod, ivec2 offset): textureLod with a texel offset."""
     offset = texel_offset("textureLodOffset", s, offset)
-    return _run(s, _coords("P", s, P), lod=lod, offset=offset)
+    return _run(s, coordinates("P", s, P), lod=lod, offset=offset)
 
 
 @traceable
@@ -123,7 +123,7 @@ def textureGradOffset(s, P, dPdx, dPdy, offset) -> np.ndarray:  # noqa: N802
 @traceable
 def textureLod(s, P, lod) -> np.ndarray:  # noqa: N802  (GLSL's name)
     """GLSL textureLod(): lambda_base = lod (§8.14.1), then bias and [min_lod, max_lod]."""
-    return _run(s, _coords("P", s, P), lod=lod)
+    return _run(s, coordinates("P", s, P), lod=lod)
 
 
 @traceable
@@ -134,8 +134,8 @@ def textureGrad(s, P, dPdx, dPdy) -> np.ndarray:  # noqa: N802
 
 
 def _grad_args(s, P, dPdx, dPdy):
-    P = _coords("P", s, P)
-    grads = [_coords(name, s, d) for name, d in (("dPdx", dPdx), ("dPdy", dPdy))]
+    P = coordinates("P", s, P)
+    grads = [coordinates(name, s, d) for name, d in (("dPdx", dPdx), ("dPdy", dPdy))]
     for name, g in zip(("dPdx", "dPdy"), grads):
         try:
             np.broadcast_shapes(g.shape, P.shape)
@@ -183,7 +183,7 @@ def textureProjGrad(s, P, dPdx, dPdy) -> np.ndarray:  # noqa: N802
 def textureQueryLevels(s) -> int:  # noqa: N802
     """GLSL textureQueryLevels() (§8.9.1): the levels a lookup can reach, q - level_base + 1
     with q = min(last level held, max_level) (GL 4.6 §8.14.3); llvmpipe returns the same."""
-    _check_sampler(s)
+    check_sampler(s)
     return int(s.last_level - s.sampler.base_level + 1)
 
 
@@ -245,5 +245,5 @@ def _fetch(s, name, ij, lod, offset) -> np.ndarray:
 
 def textureSize(s, lod) -> np.ndarray:  # noqa: N802
     """GLSL textureSize(): (width, height) int32 of level base + lod (cube: (S, S))."""
-    _check_sampler(s)
+    check_sampler(s)
     return s.texture.sizes[_level(s, lod)].astype(np.int32)

@@ -42,6 +42,7 @@ import numpy as np
 from ..caches import cache_root
 from ..enums import (CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, LINEAR_MIPMAP_NEAREST, NEAREST,
                      NEAREST_MIPMAP_LINEAR, REPEAT)
+from ..numba_config import run_chunks
 from . import cube_faces, lod, wrap
 
 #: The literal part of a lookup's state. ``target``: "2d" or "cube"; ``lookup``: "lod"
@@ -62,8 +63,6 @@ FLOAT_PARAMS = ("lodbias", "minlod", "maxlod", "aniso", "cthr", "bc0", "bc1", "b
 _LINEAR_FILTERS = (LINEAR, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR)
 _MIPMAP_LINEAR = (LINEAR_MIPMAP_LINEAR, NEAREST_MIPMAP_LINEAR)
 _FAST_WRAPS = (REPEAT, CLAMP_TO_EDGE)
-#: Lookups per serial run of the eager kernel (its prange goes over runs, each carrying its log2).
-CHUNK = 512
 
 
 def state_of(tex, smp, lookup: str, offset=(0, 0)) -> SamplerState:
@@ -292,7 +291,7 @@ def lookup_lines(st: SamplerState, e: Lines):
 
 
 def _seamless_helper(st: SamplerState) -> list[str]:
-    """The off-face bilinear taps of a seamless cube (filter_reference._texel's folds)."""
+    """The off-face bilinear taps of a seamless cube (filter_reference.tap's folds)."""
     e = Lines(1)
     e("acc0 = acc1 = acc2 = acc3 = Z", "for k in range(4):")
     with e.block():
@@ -324,7 +323,7 @@ def coordinate_names(st: SamplerState) -> tuple[list[str], list[str]]:
 
 
 HEADER = ["import numpy as np",
-          "from softgl.numba_config import njit, njit_parallel, prange",
+          "from softgl.numba_config import njit",
           "from softgl.texture.wrap import wrap_numba",
           "from softgl.texture.lod import final_lambda_numba, log2_numba, mip_plan_numba, scale_factor_numba",
           "from softgl.texture.cube_faces import (face_coordinates_numba, face_derivatives_numba,",
@@ -352,20 +351,15 @@ def unpack_lines(e: Lines):
 
 
 def source(st: SamplerState, scale: float = 1.0) -> str:
-    """Python source of the module whose parallel ``kernel`` runs every lookup of state ``st``:
-    kernel(tx, tab, offs, sizes, ip, fp, coords, lods, g, bias, out)."""
+    """Python source of the module whose ``kernel`` runs lookups lo..hi - 1 of state ``st``:
+    kernel(lo, hi, tx, tab, offs, sizes, ip, fp, coords, lods, g, bias, out); nogil, so that
+    threads run chunks of one call (numba_config.run_chunks: no parfor to compile)."""
     coords, extra = coordinate_names(st)
     e = Lines(1)
     unpack_lines(e)
     # lods, g and bias_ hold one row per lookup, or one row for all of them
-    e("n = coords_.shape[0]", *(f"{v}step = np.uint64(1 if {a}.shape[0] > 1 else 0)"
-                               for v, a in (("l", "lods"), ("g", "g"), ("b", "bias_"))))
-    if reuses_log2(st):
-        e(f"for chunk in prange((n + {CHUNK - 1}) // {CHUNK}):")
-        e.indent += 1
-        e("last_rho, last_log = NAN, NAN", f"for kk in range(chunk * {CHUNK}, min(n, (chunk + 1) * {CHUNK})):")
-    else:
-        e("for kk in prange(n):")
+    e(*(f"{v}step = np.uint64(1 if {a}.shape[0] > 1 else 0)" for v, a in (("l", "lods"), ("g", "g"), ("b", "bias_"))),
+      "last_rho, last_log = NAN, NAN", "for kk in range(lo, hi):")
     with e.block():
         e("k = np.uint64(kk)")
         e(*(f"{name} = coords_[k, {m}]" for m, name in enumerate(coords)))
@@ -377,9 +371,8 @@ def source(st: SamplerState, scale: float = 1.0) -> str:
             e("bias = bias_[k * bstep]")
         lookup_lines(st, e)
         e(*(f"out[k, {ch}] = o{ch}" for ch in range(4)))
-    e.indent = 1
     return "\n".join(module_prelude(st, scale) + [
-        "", "@njit_parallel", "def kernel(tx, tab, offs, sizes, ip, fp, coords_, lods, g, bias_, out):"]
+        "", "@njit", "def kernel(lo, hi, tx, tab, offs, sizes, ip, fp, coords_, lods, g, bias_, out):"]
         + e.lines + [""])
 
 
@@ -437,5 +430,6 @@ def sample(bound, coords, lods, grads, bias, out, offset=(0, 0)):
     tex, smp = bound.texture, bound.sampler
     st = state_of(tex, smp, "lod" if lods is not None else "grad", offset)
     ip, fp = parameters(tex, smp, bound.last_level)
-    kernel(st, tex.format.scale)(tex.format.kernel_texels(tex.texels), tex.format.table, tex.offsets, tex.sizes, ip, fp, coords,
-                                 _EMPTY1 if lods is None else lods, _EMPTY if grads is None else grads, bias, out)
+    args = (tex.format.kernel_texels(tex.texels), tex.format.table, tex.offsets, tex.sizes, ip, fp, coords,
+            _EMPTY1 if lods is None else lods, _EMPTY if grads is None else grads, bias, out)
+    run_chunks(kernel(st, tex.format.scale), 0, len(coords), args)

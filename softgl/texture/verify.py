@@ -46,10 +46,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..enums import (LINEAR, LINEAR_MIPMAP_LINEAR, LINEAR_MIPMAP_NEAREST, NEAREST_MIPMAP_LINEAR,
-                     NEAREST_MIPMAP_NEAREST)
+from ..enums import LINEAR
 from . import cube_faces, filter_reference, lod as lodmod
-from .lookup import _check_sampler, _coords, _per_element
+from .lookup import check_sampler, coordinates, per_element
 
 F32 = np.float32
 _INF = np.inf
@@ -115,11 +114,11 @@ def _direction(face, s, t):
 def _tap_range(tex, smp, face, level, s, t, border):
     """Per-channel max - min of the four LINEAR taps of eq. 8.11 at (s, t), (n, 4)."""
     w, h = tex.sizes[level, 0], tex.sizes[level, 1]
-    u, v = filter_reference._texel_space(s, w), filter_reference._texel_space(t, h)
+    u, v = filter_reference.texel_space(s, w), filter_reference.texel_space(t, h)
     with np.errstate(all="ignore"):
         i0 = np.floor(u - F32(0.5)).astype(np.int64)
         j0 = np.floor(v - F32(0.5)).astype(np.int64)
-    taps = np.stack([filter_reference._texel(tex, smp, face, level, i0 + di, j0 + dj, w, h, border)
+    taps = np.stack([filter_reference.tap(tex, smp, face, level, i0 + di, j0 + dj, w, h, border)
                      for di, dj in ((0, 0), (1, 0), (0, 1), (1, 1))])
     with np.errstate(all="ignore"):
         return taps.max(axis=0) - taps.min(axis=0)      # NaN taps: NaN (reference is NaN)
@@ -167,26 +166,6 @@ def _level_envelope(tex, smp, face, s, t, level, linear, border, coord_err, wpre
     return env
 
 
-def _min_plan(lam, smp, q):
-    """§8.14.3 for the minification filter at ``lam`` (no mag test): linear, d1, d2, frac."""
-    base = smp.base_level
-    n = len(lam)
-    linear = np.full(n, smp.min_filter in (LINEAR, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR))
-    d1 = np.full(n, base, np.int64)
-    d2, frac = d1.copy(), np.zeros(n, np.float64)
-    safe = np.clip(lam, 0.0, q + 1.0)
-    if smp.min_filter in (NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST):
-        near = np.minimum(base + np.ceil(safe + 0.5).astype(np.int64) - 1, q)
-        d1 = d2 = np.where(lam <= 0.5, base, near)
-    elif smp.min_filter in (NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR):
-        top = base + safe >= q
-        fl = np.floor(safe)
-        d1 = np.where(top, q, base + fl.astype(np.int64))
-        d2 = np.where(top, d1, d1 + 1)
-        frac = np.where(top, 0.0, safe - fl)
-    return linear, d1, d2, frac
-
-
 def _lambda_candidates(lo, hi, lod_err):
     """Both bounds, the integers and both sides of the half-integers inside [lo, hi]."""
     cands = [lo, hi]
@@ -218,7 +197,7 @@ def _envelope(tex, smp, face, s, t, lo_lam, hi_lam, border, *, coord_err, lod_er
     cands = _lambda_candidates(lo_lam, hi_lam, lod_err) if smp.uses_mipmaps else [lo_lam]
     cache = {}
     for lam in cands:
-        linear, d1, d2, frac = _min_plan(lam, smp, q)
+        linear, d1, d2, frac = lodmod.mip_plan(lam, smp, q, magnification=False)
         envs = []
         for d in (d1, d2):
             key = d.tobytes()
@@ -268,8 +247,8 @@ def verify(s, P, result, *, lod=None, dPdx=None, dPdy=None, bias=None,
     indices). Raises TypeError / ValueError naming the argument on bad input. Does not
     change ``s.lookups``.
     """
-    dim = _check_sampler(s)
-    Pf = _coords("P", s, P)
+    dim = check_sampler(s)
+    Pf = coordinates("P", s, P)
     batch = Pf.shape[:-1]
     res = np.asarray(result)
     if res.dtype.kind not in "fiu":
@@ -304,11 +283,11 @@ def _verify(s, coords, batch, dim, got, lod_value, dPdx, dPdy, bias, coord_err, 
     tex, smp = s.texture, s.sampler
     n = len(coords)
     border = np.asarray(tex.format.decode_border(smp.border_color), F32)
-    bias = np.zeros(n, F32) if bias is None else _per_element("bias", bias, batch)
+    bias = np.zeros(n, F32) if bias is None else per_element("bias", bias, batch)
     face, st_s, st_t = filter_reference.face_and_st(tex, coords)
     taps = np.ones(n, F32)
     if lod_value is not None:
-        lam_base = _per_element("lod", lod_value, batch).astype(F32)
+        lam_base = per_element("lod", lod_value, batch).astype(F32)
     else:
         dx, dy = _flat("dPdx", dPdx, batch, dim), _flat("dPdy", dPdy, batch, dim)
         if tex.faces == 6:

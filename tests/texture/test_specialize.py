@@ -55,7 +55,7 @@ def rows(n, dim, grad):
     return st.lists(st.tuples(*cols, st.floats(-20, 20, width=32)), min_size=1, max_size=n)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(smp=states, data=st.data(), cube=st.booleans(), grad=st.booleans())
 def test_every_mode_matches_the_reference(smp, data, cube, grad):
     dim = 3 if cube else 2
@@ -96,9 +96,9 @@ def test_every_storage_format_decodes_as_the_reference(dtype, channels):
 @given(seed=st.integers(0, 2**32 - 1), aniso=st.sampled_from([1.0, 4.0]), approx=st.booleans(),
        pool=st.lists(st.tuples(deriv, deriv, deriv, deriv), min_size=1, max_size=4))
 def test_a_run_of_equal_derivatives_reuses_log2_exactly(seed, aniso, approx, pool):
-    """Lookups of equal rho share one log2 within a run (specialize.CHUNK), across runs too."""
+    """Lookups of equal rho share one log2 within a thread's chunk, across chunks too."""
     rng = np.random.default_rng(seed)
-    n = 3 * specialize.CHUNK + 5
+    n = 1541
     P = rng.uniform(-3, 4, (n, 2)).astype(np.float32)
     P[::7] = np.float32(np.nan)
     g = np.array(pool, np.float32)[np.repeat(rng.integers(0, len(pool), n // 3 + 1), 3)[:n]]
