@@ -67,3 +67,19 @@ def test_cube_faces_edges_corners(gl, seamless, filt):
     ours = sg.textureLod(sg.samplerCube(sg.TextureCube(faces), smp), P, 0.0)
     theirs = gl_oracle.sample_cube(gl, [faces], smp, P, lod=0.0)
     _compare(ours, theirs, smp)
+
+
+@pytest.mark.parametrize("dtype", [np.uint16, np.int8, np.int16])
+def test_normalized_formats_decode_as_llvmpipe(gl, dtype):
+    """unorm16 and snorm8/16 texels (stored as uploaded, decoded at the tap) read as llvmpipe
+    reads them, within one float32 ulp (llvmpipe may multiply by 1/scale where softgl divides)."""
+    info = np.iinfo(dtype)
+    img = _RNG.integers(info.min, info.max, (8, 8, 4), endpoint=True).astype(dtype)
+    img[0, :4, 0] = [info.min, info.max, 0, info.min + 1]
+    smp = sg.Sampler(min_filter="nearest", mag_filter="nearest")
+    j, i = np.mgrid[0:8, 0:8]
+    P = np.stack([(i + 0.5) / 8, (j + 0.5) / 8], -1).reshape(-1, 2).astype(np.float32)
+    ours = sg.textureLod(sg.sampler2D(sg.Texture2D(img), smp), P, 0.0)
+    theirs = gl_oracle.sample_2d(gl, [img], smp, P, lod=np.zeros(len(P), np.float32))
+    np.testing.assert_allclose(ours, theirs, rtol=2.0 ** -23, atol=0)
+    assert ours.min() >= -1 and ours[0, 0] == (-1.0 if info.min < 0 else 0.0)

@@ -131,7 +131,7 @@ def test_states_share_kernels_where_only_run_time_values_differ():
 
 def test_the_kernel_holds_only_its_state_arithmetic():
     src = specialize.source(specialize.state_of(TEXTURES[1], sg.Sampler(min_filter="nearest", mag_filter="nearest"),
-                                                "lod"))
+                                                "lod")).split("def kernel")[1]
     assert "mip_plan_numba" not in src and "w00" not in src and "wrap_numba" not in src
     assert "& (w - 1)" in src                      # REPEAT on a power-of-two texture: a mask
     trilinear = specialize.source(specialize.state_of(CUBES[0], sg.Sampler(min_filter="linear_mipmap_linear"), "grad"))
