@@ -16,10 +16,7 @@ the suite records
 * **time**: the whole frame (``sg.draw`` of the full-screen pass + the box downsample for
   supersampling) as median [min-max] of repeated runs after a warm-up, its ratio to
   LINEAR_MIPMAP_LINEAR in the same scene and run, the seconds inside ``sg.texture`` alone,
-  and Msamples/s = texture lookups (helper fragments included) / seconds in ``sg.texture``;
-  beside it llvmpipe's time for the same lookups (:func:`llvmpipe_seconds`: a full-screen
-  pass whose fragment shader fetches each pixel's coordinate and calls texture() on the
-  same texels, levels and sampler state), so each mode's cost shows next to a GPU driver's.
+  and Msamples/s = texture lookups (helper fragments included) / seconds in ``sg.texture``.
 
 Configurations (min filter; mag filter LINEAR except for NEAREST):
 NEAREST, LINEAR, the four *_MIPMAP_* modes, anisotropic 2/4/8/16x (on trilinear), and
@@ -115,7 +112,6 @@ class Result:
     max_error: float
     flicker: float
     time_ratio: float = float("nan")
-    llvmpipe_seconds: float = float("nan")
     notes: str = ""
     images: dict = field(default_factory=dict, repr=False)
 
@@ -129,8 +125,7 @@ class Result:
                 "ms_min": 1e3 * self.timing.min, "ms_max": 1e3 * self.timing.max,
                 "first_call_ms": 1e3 * self.timing.first, "x_LML": self.time_ratio,
                 "sampling_ms": 1e3 * self.sample_seconds, "lookups": self.lookups,
-                "Msamples_per_s": self.msamples_per_s, "llvmpipe_ms": 1e3 * self.llvmpipe_seconds,
-                "rmse": self.rmse, "psnr_db": self.psnr,
+                "Msamples_per_s": self.msamples_per_s, "rmse": self.rmse, "psnr_db": self.psnr,
                 "max_error": self.max_error, "flicker": self.flicker, "notes": self.notes}
 
 
@@ -227,79 +222,12 @@ def run_config(scene, config, truth, width, height, repeats, backend="numba") ->
         timing, (img, lookups) = measure(frame, repeats)
         sample_s = float(np.median(sample_runs[1:] or sample_runs))   # warm-up call left out
         shifted, _ = render(scene, config, width, height, shift=SHIFT)
-    gl = llvmpipe_seconds(scene, config, width, height, repeats) if backend == "numba" else float("nan")
     rmse, psnr, max_err = _errors(img, truth.image, truth.mask, scene.channels)
     ch = scene.channels
     diff = (shifted[..., :ch].astype(np.float64) - img[..., :ch]) - (truth.shifted[..., :ch] - truth.image[..., :ch])
     flicker = float(np.sqrt(np.mean(diff[truth.both] ** 2)))
     return Result(scene.name, config.name, backend, width, height, timing, sample_s, lookups,
-                  rmse, psnr, max_err, flicker, llvmpipe_seconds=gl, images={"image": img})
-
-
-_GL_FS = """#version 330
-uniform sampler2D coords; uniform {kind} tex; out vec4 c;
-void main() {{ c = texture(tex, texelFetch(coords, ivec2(gl_FragCoord.xy), 0).{swizzle}); }}
-"""
-_GL_VS = "#version 330\nin vec2 v; void main() {{ gl_Position = vec4(v, 0, 1); }}\n"
-
-
-def _gl_level(tex, d: int, face: int = 0) -> np.ndarray:
-    """Level ``d`` of ``face`` as llvmpipe gets it: RGBA8 bytes for packed RGBA8, else float32."""
-    if tex.format.kind == "unorm8" and tex.format.channels == 4:
-        w, h = tex.sizes[d]
-        k = tex.offsets[face * tex.n_levels + d]
-        return tex.texels[k:k + w * h].view(np.uint8).reshape(h, w, 4)
-    return tex.level(d, face)
-
-
-def llvmpipe_seconds(scene: FilterScene, config: Config, width: int, height: int, repeats: int) -> float:
-    """Best time of llvmpipe's full-screen pass doing the frame's texture() lookups (NaN
-    without EGL): each fragment fetches the coordinate softgl's mapping gives its pixel and
-    samples the same texels (every level softgl holds) with the same Sampler; the implicit
-    LOD comes from llvmpipe's own quad derivatives of those coordinates."""
-    from ..testing import llvmpipe, llvmpipe_texture
-    ok, _ = llvmpipe.available()
-    if not ok:
-        return float("nan")
-    import moderngl
-    ctx = llvmpipe.context()
-    ss = config.supersample
-    w, h = width * ss, height * ss
-    y, x = np.mgrid[0:h, 0:w].astype(np.float32)
-    inv = np.float32(1.0 / ss)
-    coords, _ = scene.mapping(((x + np.float32(0.5)) * inv).reshape(-1, 1),
-                              ((y + np.float32(0.5)) * inv).reshape(-1, 1), width, height)
-    pad = np.zeros((w * h, 4), np.float32)
-    pad[:, :coords.shape[1]] = coords
-    tex = scene.texture(config.storage)
-    cube = scene.kind == "cube"
-    if cube:
-        faces = [np.stack([_gl_level(tex, d, f) for f in range(6)]) for d in range(tex.n_levels)]
-        gl_tex = llvmpipe_texture.texture_cube(ctx, faces[0], tex.n_levels, faces[1:])
-    else:
-        gl_tex = llvmpipe_texture.texture_2d(ctx, [_gl_level(tex, d) for d in range(tex.n_levels)])
-    ctex = ctx.texture((w, h), 4, pad.tobytes(), dtype="f4")
-    ctex.filter = (moderngl.NEAREST, moderngl.NEAREST)
-    prog = ctx.program(vertex_shader=_GL_VS.format(), fragment_shader=_GL_FS.format(
-        kind="samplerCube" if cube else "sampler2D", swizzle="xyz" if cube else "xy"))
-    fbo = ctx.framebuffer([ctx.renderbuffer((w, h), 4, dtype="f4")])
-    quad = ctx.buffer(FULLSCREEN.tobytes())
-    vao = ctx.vertex_array(prog, [(quad, "2f", "v")])
-    prog["coords"], prog["tex"] = 0, 1
-    ctex.use(0)
-    gl_tex.use(1)
-    llvmpipe.apply_sampler_state(llvmpipe.GL_TEXTURE_CUBE_MAP if cube else llvmpipe.GL_TEXTURE_2D,
-                                 config.sampler(scene))
-    fbo.use()
-    best = float("inf")
-    for _ in range(repeats + 1):                  # the first draw compiles the shader
-        t0 = time.perf_counter()
-        vao.render(moderngl.TRIANGLES)
-        ctx.finish()
-        best = min(best, time.perf_counter() - t0)
-    for o in (vao, quad, fbo, prog, ctex, gl_tex):
-        o.release()
-    return best
+                  rmse, psnr, max_err, flicker, images={"image": img})
 
 
 @functools.lru_cache(maxsize=8)
@@ -377,8 +305,8 @@ def run_filters(out_dir, quick: bool = False, size: int | None = None, scenes=No
     by_scene = {name: [] for name in truths}
     for name, r in _results(jobs, truths, size, repeats, spp, quick, cache_dir, scheduler, meta):
         by_scene[name].append(r)
-        log(f"  {name:13s} {r.config:24s} {r.timing.ms():>24s} ms (llvmpipe {1e3 * r.llvmpipe_seconds:7.1f} ms)  "
-            f"RMSE {r.rmse:.4f}  PSNR {r.psnr:5.1f}  flicker {r.flicker:.4f}")
+        log(f"  {name:13s} {r.config:24s} {r.timing.ms():>24s} ms  RMSE {r.rmse:.4f}  "
+            f"PSNR {r.psnr:5.1f}  flicker {r.flicker:.4f}")
     if meta["side_by_side"] > 1:
         log(f"  {meta['side_by_side']} timing runs side by side on {meta['workers']}")
     order = {c.name: k for k, c in enumerate(CONFIGS)}

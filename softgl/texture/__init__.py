@@ -1,7 +1,8 @@
 """Textures and samplers (GL 4.6 §8.13-§8.17, GLSL 4.60 §8.9).
 
 Two paths, one semantics: ``filter_reference`` (numpy, reads like the spec) and
-``kernels`` (numba, the default); ``softgl.use_backend("numpy")`` selects the reference.
+``specialize`` (a generated numba kernel per sampler state, the default);
+``softgl.use_backend("numpy")`` selects the reference.
 """
 from .binding import sampler1D, sampler2D, samplerCube
 from .lookup import (texelFetch, texelFetchOffset, texture, textureGrad, textureGradOffset, textureLod,

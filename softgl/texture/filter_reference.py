@@ -1,7 +1,8 @@
 """The reference sampling path in plain numpy (GL 4.6 §8.13-§8.15), one lookup per row.
 
-This is the semantics softgl defines; ``kernels.py`` is its fast twin and must agree
-bit for bit. For coordinates (n, 2) on a Texture2D or directions (n, 3) on a TextureCube:
+This is the semantics softgl defines; the kernels ``specialize.py`` generates are its fast
+twin and must agree bit for bit. For coordinates (n, 2) on a Texture2D or directions (n, 3)
+on a TextureCube:
 
 1. cube: face and (s, t) by Table 8.19 (``cube_faces``), derivatives by the quotient rule;
 2. lambda from the lod or the derivatives, and the level plan of §8.14.3 (``lod``);
