@@ -59,9 +59,10 @@ class _Texture:
         return level
 
     def storage(self) -> dict[str, np.ndarray]:
-        """The texture as plain arrays (its format as a string), for :meth:`from_storage`; e.g. to cache on disk."""
+        """The texture as plain arrays (its format as a string), for :meth:`from_storage`; e.g. to
+        cache on disk. ``data`` holds the stored texels (``texels``)."""
         fmt = self.format
-        return {"texels": self.texels, "sizes": self.sizes, "offsets": self.offsets,
+        return {"data": self.texels, "sizes": self.sizes, "offsets": self.offsets,
                 "format": np.array(f"{np.dtype(fmt.dtype).str},{fmt.channels},{int(fmt.srgb)}")}
 
     @classmethod
@@ -70,7 +71,7 @@ class _Texture:
         dtype, channels, srgb = str(storage["format"]).split(",")
         tex = cls.__new__(cls)
         tex.format = Format(np.dtype(dtype), int(channels), bool(int(srgb)))
-        tex.texels = np.ascontiguousarray(storage["texels"])
+        tex.texels = np.ascontiguousarray(storage["data"])
         tex.sizes = np.ascontiguousarray(storage["sizes"], np.int64)
         tex.offsets = np.ascontiguousarray(storage["offsets"], np.int64)
         tex.n_levels = len(tex.sizes)
