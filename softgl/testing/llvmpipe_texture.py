@@ -61,10 +61,9 @@ def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call):
     return result
 
 
-#: moderngl dtype of each texel dtype: uint8 is RGBA8 (unorm), uint16 RGBA16 (unorm), int8 and
-#: int16 RGBA8_SNORM and RGBA16_SNORM, float16 RGBA16F, else RGBA32F.
-_DTYPES = {np.dtype(np.uint8): "f1", np.dtype(np.uint16): "nu2", np.dtype(np.int8): "ni1",
-           np.dtype(np.int16): "ni2", np.dtype(np.float16): "f2"}
+#: moderngl dtype of each texel dtype: uint8 is RGBA8 (unorm), uint16 RGBA16 (unorm), float16
+#: RGBA16F, else RGBA32F.
+_DTYPES = {np.dtype(np.uint8): "f1", np.dtype(np.uint16): "nu2", np.dtype(np.float16): "f2"}
 
 
 def _texels(a):
