@@ -118,8 +118,8 @@ def test_integer_coordinates_to_texture_are_a_type_error():
     s = sg.sampler2D(sg.Texture2D(np.zeros((2, 2, 1), np.float32)), sg.Sampler(min_filter="linear"))
     with pytest.raises(TypeError, match="P"):
         sg.texture(s, np.zeros((3, 2), np.int32))
-    with pytest.raises(TypeError, match="uint16"):
-        sg.Texture2D(np.zeros((2, 2, 1), np.uint16))
+    with pytest.raises(TypeError, match="uint32"):
+        sg.Texture2D(np.zeros((2, 2, 1), np.uint32))
 
 
 def test_lookups_counter_counts_every_lookup():
