@@ -17,8 +17,9 @@ import numba
 
 from . import progress  # noqa: F401  registers the one-time notice when numba compiles
 
-#: Serial kernel: cached, no fast-math (GLSL float32 semantics need IEEE rounding and NaN).
-njit = numba.njit(cache=True, nogil=True, fastmath=False)
+#: Serial kernel: cached, no fast-math (GLSL float32 semantics need IEEE rounding and NaN),
+#: IEEE division (x / 0 is +-inf or NaN, as in GLSL, not a ZeroDivisionError).
+njit = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
 
 #: Scalar helper that divides as numpy does (x / 0 is inf or NaN, not an error), for the
 #: ones softgl.compile's generated kernels (error_model="numpy") call too; inlined into
@@ -31,7 +32,7 @@ njit_numpy_errors = numba.njit(cache=True, nogil=True, fastmath=False, error_mod
 njit_inline = numba.njit(cache=True, nogil=True, fastmath=False, inline="always")
 
 #: Parallel kernel: the same, spread over the numba thread pool with ``numba.prange``.
-njit_parallel = numba.njit(cache=True, nogil=True, fastmath=False, parallel=True)
+njit_parallel = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy", parallel=True)
 
 #: Generated fragment kernels (softgl.compile): the same, with numpy's error model, so a
 #: float division by zero is IEEE (inf or NaN) as in GLSL, not a ZeroDivisionError.
@@ -48,6 +49,29 @@ def threading_summary() -> dict:
         layer = "not yet initialised (" + numba.config.THREADING_LAYER + " requested)"
     return {"numba": numba.__version__, "threading_layer": layer,
             "threads": numba.get_num_threads(), "jit_disabled": bool(numba.config.DISABLE_JIT)}
+
+
+_POOLS: dict = {}                     # thread count -> ThreadPoolExecutor
+
+
+def run_chunks(kernel, start: int, n: int, args: tuple):
+    """``kernel(lo, hi, *args)`` over [start, n) in chunks, on numba.get_num_threads() threads.
+
+    The kernel is nogil, so Python threads run it in parallel. They replace a numba
+    ``prange`` kernel, whose parfor compilation costs 1.5-3.5 s per kernel; one Python
+    call per chunk costs microseconds. Eight chunks per thread balance uneven work.
+    """
+    threads = numba.get_num_threads()
+    if threads == 1 or n - start < 256:
+        kernel(start, n, *args)
+        return
+    if threads not in _POOLS:
+        from concurrent.futures import ThreadPoolExecutor
+        _POOLS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="softgl-shade")
+    step = -(-(n - start) // (8 * threads))
+    jobs = [_POOLS[threads].submit(kernel, lo, min(n, lo + step), *args) for lo in range(start, n, step)]
+    for job in jobs:
+        job.result()
 
 
 BACKENDS = ("numba", "numpy")

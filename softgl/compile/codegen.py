@@ -26,7 +26,6 @@ from pathlib import Path
 
 from ..glsl.derivatives import DIFFERENCES
 from ..raster import fragments
-from ..texture.kernels import I_NLEVELS, I_Q
 
 #: derivative node op -> (minuend, subtrahend) fragments of each of the quad's four
 _DERIVS = {f"dfd{axis}_{precision}": taps for (axis, precision), taps in DIFFERENCES.items()}
@@ -249,10 +248,7 @@ def _lookup_lines(used_lookups: set, sampler_states: list) -> list[str]:
     """One lookup function per (sampler slot, texture function) the shader calls."""
     lines = []
     for slot, fn in sorted(used_lookups):
-        ints, floats = sampler_states[slot]
-        fl = ", ".join(repr(float(v)) for v in floats)
-        ints = [0 if k in (I_Q, I_NLEVELS) else int(v) for k, v in enumerate(ints)]  # run time (lookups.py)
-        lines.append(f"L{slot}_{fn} = lookup_function({fn!r}, {ints!r}, [{fl}])")
+        lines.append(f"L{slot}_{fn} = lookup_function({fn!r}, {sampler_states[slot]!r})")
     return lines
 
 
@@ -267,7 +263,7 @@ def generate(nodes: list, outputs: list[int], sampler_states: list, n_params=(0,
              sampling: bool = True) -> tuple[str, dict]:
     """Source of a module defining ``kernel`` (see the module docstring), and a summary.
 
-    ``sampler_states``: per sampler slot, its packed (ints, floats) state (kernels.pack).
+    ``sampler_states``: per sampler slot, its state (lookups.slot_spec).
     Each (slot, texture function) used becomes a call of a lookup compiled for that state
     (softgl.compile.lookups: filters, wrap modes, LOD clamps and anisotropy are constants
     there); texel data stays a runtime argument, as pointers. ``n_params``: how many

@@ -11,30 +11,29 @@ function) raises :class:`Unsupported` at the exact line, and the shader runs eag
 Per draw the shader is traced again (milliseconds) with the draw's uniforms: concrete
 values become kernel parameters, so the generated source -- hence the kernel -- is the
 same from draw to draw unless the specialisation changes (varying layout, sampler
-kinds, build-time branches). The source is hashed (with the sources of the runtime
-helpers it calls, whose changes numba's cache would not see) and written to
+kinds, build-time branches). The source is hashed (with the sources of the softgl
+code it calls, whose changes numba's cache would not see) and written to
 ``$SOFTGL_CACHE/kernels`` (default ``~/.cache/softgl/kernels``); numba caches the machine
 code beside it.
 """
 from __future__ import annotations
 
 import hashlib
-import importlib.util
 import inspect
-import os
 import sys
 import time
 import traceback
 import warnings
 from pathlib import Path
 
-import numba
 import numpy as np
 
 from ..caches import cache_root
 from ..glsl.trace import Unsupported, traceable, tracing
 from ..glsl.derivatives import check_precision, derivative_precision
-from . import codegen, lookups, runtime
+from ..numba_config import run_chunks
+from ..texture import specialize
+from . import codegen, lookups
 from .sym import B, F4, F8, Graph, Sym
 
 
@@ -97,67 +96,26 @@ def _where(exc: BaseException, fn) -> str:
     return f"{f}:{lineno}: {linecache.getline(f, lineno).strip()}"
 
 
-def _digest(prefix: str) -> str:
-    """Hash of what a generated module of kind ``prefix`` runs besides its own source.
+def _digest() -> str:
+    """Hash of what a generated fragment kernel runs besides its own source.
 
-    numba's cache sees only the generated file, not the softgl code it calls or inlines,
-    so that code's source is part of the key. Lookups ("tex") do not depend on the
-    kernel generator, so changing it does not recompile every sampler state.
+    numba's cache sees only the generated file, not the softgl code it calls, so that
+    code's source is part of the key (the lookups it calls have their own key, see
+    lookups.dependencies_digest).
     """
-    if prefix not in _DIGESTS:
-        from ..texture import kernels
-        h = hashlib.sha256(numba.__version__.encode() + np.__version__.encode())
-        deps = (runtime, kernels, lookups) + ((sys.modules[codegen.__name__],) if prefix == "fs" else ())
-        for mod in deps:
-            h.update(Path(mod.__file__).read_bytes())
-        _DIGESTS[prefix] = h.hexdigest()
-    return _DIGESTS[prefix]
+    if not _DIGESTS:
+        h = hashlib.sha256(lookups.dependencies_digest().encode())
+        h.update(Path(sys.modules[codegen.__name__].__file__).read_bytes())
+        _DIGESTS.append(h.hexdigest())
+    return _DIGESTS[0]
 
 
-_LOADED: dict[str, object] = {}
-_DIGESTS: dict[str, str] = {}
+_DIGESTS: list[str] = []
 
 
 def load_module(src: str, prefix: str):
     """Write ``src`` to the cache folder (keyed by its hash) and import it, once per process."""
-    key = prefix + "_" + hashlib.sha256((_digest(prefix) + src).encode()).hexdigest()[:24]
-    if key in _LOADED:
-        return _LOADED[key]
-    path = cache_dir() / f"{key}.py"
-    if not path.exists() or path.read_text() != src:
-        tmp = path.with_suffix(f".tmp{os.getpid()}")
-        tmp.write_text(src)
-        os.replace(tmp, path)
-    name = f"softgl_kernels.{key}"
-    spec = importlib.util.spec_from_file_location(name, path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[name] = mod
-    spec.loader.exec_module(mod)
-    _LOADED[key] = mod
-    return mod
-
-
-_POOLS: dict = {}                     # thread count -> ThreadPoolExecutor
-
-
-def run_chunks(kernel, start: int, n: int, args: tuple):
-    """``kernel(lo, hi, *args)`` over [start, n) in chunks, on numba.get_num_threads() threads.
-
-    The kernel is nogil, so Python threads run it in parallel. They replace a numba
-    ``prange`` kernel, whose parfor compilation took 1.5-3.5 s per shader; one Python
-    call per chunk costs microseconds. Eight chunks per thread balance uneven quads.
-    """
-    threads = numba.get_num_threads()
-    if threads == 1 or n - start < 256:
-        kernel(start, n, *args)
-        return
-    if threads not in _POOLS:
-        from concurrent.futures import ThreadPoolExecutor
-        _POOLS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="softgl-shade")
-    step = -(-(n - start) // (8 * threads))
-    jobs = [_POOLS[threads].submit(kernel, lo, min(n, lo + step), *args) for lo in range(start, n, step)]
-    for job in jobs:
-        job.result()
+    return specialize.load_source(src, prefix, _digest())
 
 
 class FragmentCompiler:
@@ -231,7 +189,7 @@ class FragmentCompiler:
         else:
             prov = np.zeros(len(tri), np.int64)
             flat = np.zeros((1, 1), np.float32)
-        samp = [runtime.sampler_pointers(s) for s in g.samplers]
+        samp = [lookups.sampler_pointers(s) for s in g.samplers]
         p4 = np.asarray(g.params[F4], np.float32)
         p8 = np.asarray(g.params[F8], np.float64)
         started = time.perf_counter()

@@ -70,8 +70,9 @@ def _run(ctx, kind, tex, target, smp, p, lod, dx, dy, call, out="f", after_state
     return result
 
 
-#: moderngl dtype of each texel dtype: uint8 is RGBA8 (unorm), float16 RGBA16F, else RGBA32F.
-_DTYPES = {np.dtype(np.uint8): "f1", np.dtype(np.float16): "f2"}
+#: moderngl dtype of each texel dtype: uint8 is RGBA8 (unorm), uint16 RGBA16 (unorm), float16
+#: RGBA16F, else RGBA32F.
+_DTYPES = {np.dtype(np.uint8): "f1", np.dtype(np.uint16): "nu2", np.dtype(np.float16): "f2"}
 
 
 def _texels(a):

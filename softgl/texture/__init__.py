@@ -1,9 +1,10 @@
 """Textures and samplers (GL 4.6 §8.13-§8.17, GLSL 4.60 §8.9).
 
 Two paths, one semantics: ``filter_reference`` (numpy, reads like the spec) and
-``kernels`` (numba, the default); ``softgl.use_backend("numpy")`` selects the reference.
-The further targets (``texture3d``, ``arrays``, ``integer``, ``shadow``, ``gather``,
-``query``) sample in numpy; arrays and integer textures do so through the 2D / cube paths.
+``specialize`` (a generated numba kernel per sampler state, the default);
+``softgl.use_backend("numpy")`` selects the reference. The further targets (``texture3d``,
+``arrays``, ``integer``, ``shadow``, ``gather``, ``query``) sample in numpy; arrays and
+integer textures do so through the 2D / cube paths.
 """
 from .arrays import Texture2DArray, TextureCubeArray, sampler2DArray, samplerCubeArray
 from .binding import sampler1D, sampler2D, samplerCube

@@ -107,8 +107,8 @@ class _LayeredSampler(TargetSampler):
         if lod is None and grads is None:
             grads = implicit_derivatives(st)
             lod = 0.0 if grads is None else None
-        lods = None if lod is None else _lookup._per_element("lod", lod, batch)
-        biases = None if bias is None else _lookup._per_element("bias", bias, batch)
+        lods = None if lod is None else _lookup.per_element("lod", lod, batch)
+        biases = None if bias is None else _lookup.per_element("bias", bias, batch)
         if grads is not None:
             k = self.coords - 1
             grads = [np.broadcast_to(coordinates(g, d, k, f"{type(self).__name__}'s derivatives"),
@@ -117,8 +117,8 @@ class _LayeredSampler(TargetSampler):
         def run(s, idx):
             kw = dict(offset=offset, bias=None if biases is None else biases[idx][:, None])
             if lods is not None:
-                return _lookup._run(s, st[idx], lod=lods[idx][:, None], **kw)
-            return _lookup._run(s, st[idx], dpdx=grads[0][idx], dpdy=grads[1][idx], **kw)
+                return _lookup.sample_batch(s, st[idx], lod=lods[idx][:, None], **kw)
+            return _lookup.sample_batch(s, st[idx], dpdx=grads[0][idx], dpdy=grads[1][idx], **kw)
         return self._each_layer(batch, layer, run) if n else np.zeros(tuple(batch) + (4,), np.float32)
 
     def texture(self, P, bias=None):
@@ -158,13 +158,13 @@ class sampler2DArray(_LayeredSampler):  # noqa: N801  (GLSL's name)
     layer_sampler = sampler2D
 
     def textureOffset(self, P, offset, bias=None):  # noqa: N802
-        return self._sample("P", P, bias=bias, offset=_lookup._offset(offset))
+        return self._sample("P", P, bias=bias, offset=_lookup.checked_offset(offset))
 
     def textureLodOffset(self, P, lod, offset):  # noqa: N802
-        return self._sample("P", P, lod=lod, offset=_lookup._offset(offset))
+        return self._sample("P", P, lod=lod, offset=_lookup.checked_offset(offset))
 
     def textureGradOffset(self, P, dPdx, dPdy, offset):  # noqa: N802
-        return self._sample("P", P, grads=(dPdx, dPdy), offset=_lookup._offset(offset))
+        return self._sample("P", P, grads=(dPdx, dPdy), offset=_lookup.checked_offset(offset))
 
     def texelFetch(self, P, lod, offset=(0, 0)):  # noqa: N802
         """texelFetch(sampler2DArray, ivec3 (i, j, layer), lod): per-element lod; outside
@@ -184,7 +184,7 @@ class sampler2DArray(_LayeredSampler):  # noqa: N801  (GLSL's name)
         return out.reshape(batch + (4,))
 
     def texelFetchOffset(self, P, lod, offset):  # noqa: N802
-        return self.texelFetch(P, lod, _lookup._offset(offset))
+        return self.texelFetch(P, lod, _lookup.checked_offset(offset))
 
 
 class samplerCubeArray(_LayeredSampler):  # noqa: N801

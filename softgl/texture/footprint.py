@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import cube_faces
-from .filter_reference import _texel_space
+from .filter_reference import texel_space
 from .wrap import BORDER, wrap
 
 F32 = np.float32
@@ -48,8 +48,8 @@ def nearest_rows(tex, smp, face, level, s, t, offset=(0, 0)) -> np.ndarray:
     """(n,) rows of the NEAREST texel."""
     w, h = tex.sizes[level, 0], tex.sizes[level, 1]
     with np.errstate(all="ignore"):
-        i = np.floor(_texel_space(s, w, offset[0])).astype(np.int64)
-        j = np.floor(_texel_space(t, h, offset[1])).astype(np.int64)
+        i = np.floor(texel_space(s, w, offset[0])).astype(np.int64)
+        j = np.floor(texel_space(t, h, offset[1])).astype(np.int64)
     if tex.faces == 6 and smp.seamless:
         i, j = np.clip(i, 0, w - 1), np.clip(j, 0, h - 1)
     return _rows(tex, smp, face, level, i, j)
@@ -59,8 +59,8 @@ def linear_rows(tex, smp, face, level, s, t, offset=(0, 0)):
     """((4, n) rows i0j0, i1j0, i0j1, i1j1; alpha (n,); beta (n,)) of the LINEAR footprint."""
     w, h = tex.sizes[level, 0], tex.sizes[level, 1]
     with np.errstate(all="ignore"):
-        u = _texel_space(s, w, offset[0]) - F32(0.5)
-        v = _texel_space(t, h, offset[1]) - F32(0.5)
+        u = texel_space(s, w, offset[0]) - F32(0.5)
+        v = texel_space(t, h, offset[1]) - F32(0.5)
         fu, fv = np.floor(u), np.floor(v)
     i0, j0 = fu.astype(np.int64), fv.astype(np.int64)
     rows = np.stack([_rows(tex, smp, face, level, i0 + di, j0 + dj)

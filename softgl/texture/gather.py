@@ -16,7 +16,7 @@ from ..glsl.trace import traceable
 from . import footprint
 from .binding import _BoundSampler, samplerCube
 from .filter_reference import face_and_st
-from .lookup import _offset
+from .lookup import checked_offset
 from .targets import TargetSampler, coordinates
 
 #: footprint order (i0j0, i1j0, i0j1, i1j1) -> gather order (i0j1, i1j1, i1j0, i0j0)
@@ -75,4 +75,4 @@ def textureGatherOffset(s, P, offset, comp=0) -> np.ndarray:  # noqa: N802
     texel offset (du, dv) added at the base level (§8.14.2)."""
     if isinstance(s, samplerCube):
         raise TypeError("s: textureGatherOffset takes a sampler2D (GLSL has no cube map offsets)")
-    return _checked(s, P, comp, tuple(int(o) for o in _offset(offset)))
+    return _checked(s, P, comp, tuple(int(o) for o in checked_offset(offset)))

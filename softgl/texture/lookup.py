@@ -1,7 +1,7 @@
 """GLSL texture lookup functions (GLSL 4.60 §8.9; GL 4.6 §8.13-§8.15), the public entry.
 
 Arguments are checked here only; the sampling itself runs on the numba fast path
-(``kernels``) or, under ``use_backend("numpy")``, the reference path
+(``specialize``: a generated kernel per sampler state) or, under ``use_backend("numpy")``, the reference path
 (``filter_reference``). Shapes: P (..., 2) for sampler2D, (..., 3) for samplerCube, float;
 lod / bias per element (..., 1) or a Python float; results (..., 4) float32.
 """
@@ -12,22 +12,19 @@ import numpy as np
 from ..glsl.trace import traceable
 from ..glsl.derivatives import dFdxCoarse, dFdyCoarse, in_fragment_stage
 from ..numba_config import current_backend
-from . import filter_reference, kernels
+from . import filter_reference, specialize
 from .binding import _BoundSampler, sampler2D
 from .fetch import fetch_texels
 from .targets import other_targets, per_element_levels
 
-_EMPTY_GRADS = np.zeros((0, 0), np.float32)
-
-
-def _check_sampler(s) -> int:
+def check_sampler(s) -> int:
     if not isinstance(s, _BoundSampler):
         raise TypeError(f"sampler: expected a sampler2D or samplerCube, got {type(s).__name__}")
     return 2 if isinstance(s, sampler2D) else 3
 
 
-def _coords(name: str, s, P) -> np.ndarray:
-    dim = _check_sampler(s)
+def coordinates(name: str, s, P) -> np.ndarray:
+    dim = check_sampler(s)
     a = np.asarray(P)
     if a.dtype.kind != "f":
         raise TypeError(f"{name}: texture coordinates must be floating point, got {a.dtype} "
@@ -38,8 +35,9 @@ def _coords(name: str, s, P) -> np.ndarray:
     return a.astype(np.float32, copy=False)
 
 
-def _per_element(name: str, value, shape) -> np.ndarray:
-    """A (..., 1) array or float broadcast to the lookups' batch shape, float32 flat."""
+def per_element(name: str, value, shape, compact: bool = False) -> np.ndarray:
+    """A (..., 1) array or float broadcast to the lookups' batch shape, float32 flat; with
+    ``compact``, one value stays one element (the fast path reads it for every lookup)."""
     a = np.asarray(value)
     if a.dtype.kind not in "fiu":
         raise TypeError(f"{name}: expected a float or a numeric (..., 1) array, got dtype {a.dtype}")
@@ -50,28 +48,32 @@ def _per_element(name: str, value, shape) -> np.ndarray:
     except ValueError:
         raise ValueError(f"{name}: shape {a.shape} does not broadcast against the coordinates' "
                          f"batch shape {shape}") from None
+    if compact and a.size == 1:
+        return a.astype(np.float32).reshape(1)
     return np.ascontiguousarray(b, np.float32).reshape(-1)
 
 
-def _run(s, P, lod=None, dpdx=None, dpdy=None, bias=None, offset=(0, 0)) -> np.ndarray:
+def sample_batch(s, P, lod=None, dpdx=None, dpdy=None, bias=None, offset=(0, 0)) -> np.ndarray:
+    """Sample ``s`` (2D or cube) at checked coordinates ``P`` (..., dim) with an explicit
+    ``lod`` or derivatives, on the current backend: the (..., 4) float32 texels."""
     batch = P.shape[:-1]
     coords = np.ascontiguousarray(P.reshape(-1, P.shape[-1]))
     n = len(coords)
-    bias = np.zeros(n, np.float32) if bias is None else _per_element("bias", bias, batch)
-    lod = None if lod is None else _per_element("lod", lod, batch)
-    flat = [None if d is None else np.broadcast_to(d, P.shape).reshape(-1, P.shape[-1]).astype(np.float32)
-            for d in (dpdx, dpdy)]
+    fast = current_backend() != "numpy"
+    bias = np.zeros(1 if fast else n, np.float32) if bias is None else per_element("bias", bias, batch, fast)
+    lod = None if lod is None else per_element("lod", lod, batch, fast)
     s.lookups += n
-    if current_backend() == "numpy":
-        out = filter_reference.sample(s.texture, s.sampler, coords, lod, flat[0], flat[1], bias, offset)
+    if fast and dpdx is not None and dpdx.size == dpdy.size == P.shape[-1]:
+        grads = np.concatenate([dpdx.reshape(1, -1), dpdy.reshape(1, -1)], axis=1).astype(np.float32)
     else:
-        out = np.empty((n, 4), np.float32)
-        grads = _EMPTY_GRADS if lod is not None else np.ascontiguousarray(np.concatenate(flat, axis=1))
-        lods = lod if lod is not None else np.zeros(0, np.float32)
-        ints, floats = s.state
-        ints = kernels.with_offset(ints, offset) if any(offset) else ints
-        kernels.sample_kernel(s.texture.data, s.texture.offsets, s.texture.sizes, ints, floats,
-                              coords, lods, grads, bias, out)
+        flat = [None if d is None else np.broadcast_to(d, P.shape).reshape(-1, P.shape[-1]).astype(np.float32)
+                for d in (dpdx, dpdy)]
+        if not fast:
+            out = filter_reference.sample(s.texture, s.sampler, coords, lod, flat[0], flat[1], bias, offset)
+            return out.reshape(batch + (4,))
+        grads = None if lod is not None else np.ascontiguousarray(np.concatenate(flat, axis=1))
+    out = np.empty((n, 4), np.float32)
+    specialize.sample(s, coords, lod, grads, bias, out, offset)
     return out.reshape(batch + (4,))
 
 
@@ -80,7 +82,7 @@ def texel_offset(name: str, s, offset) -> tuple[int, int]:
     if not isinstance(s, sampler2D):
         raise TypeError(f"s: {name} takes a sampler2D (GLSL has no cube map offsets), got "
                         f"{type(s).__name__}")
-    return tuple(int(o) for o in _offset(offset))
+    return tuple(int(o) for o in checked_offset(offset))
 
 
 @traceable
@@ -90,14 +92,14 @@ def texture(s, P, bias=None) -> np.ndarray:
     (GL 4.6 §8.14.1), one per quad (dFdxCoarse / dFdyCoarse, as llvmpipe's per-quad LOD,
     whatever the draw's derivative precision), level-of-detail 0 elsewhere (as in a
     vertex shader)."""
-    return _implicit(s, _coords("P", s, P), bias, (0, 0))
+    return _implicit(s, coordinates("P", s, P), bias, (0, 0))
 
 
 def _implicit(s, P, bias, offset):
     """texture() / textureOffset() of checked coordinates: the implicit LOD of a fragment stage."""
     if in_fragment_stage():
-        return _run(s, P, dpdx=dFdxCoarse(P), dpdy=dFdyCoarse(P), bias=bias, offset=offset)
-    return _run(s, P, lod=0.0, bias=bias, offset=offset)
+        return sample_batch(s, P, dpdx=dFdxCoarse(P), dpdy=dFdyCoarse(P), bias=bias, offset=offset)
+    return sample_batch(s, P, lod=0.0, bias=bias, offset=offset)
 
 
 @traceable
@@ -106,7 +108,7 @@ def textureOffset(s, P, offset, bias=None) -> np.ndarray:  # noqa: N802
     """GLSL textureOffset(sampler2D, P, ivec2 offset [, bias]): texture() with (du, dv) =
     offset added to u, v at every level (GL 4.6 §8.14.2); lambda is texture()'s."""
     offset = texel_offset("textureOffset", s, offset)
-    return _implicit(s, _coords("P", s, P), bias, offset)
+    return _implicit(s, coordinates("P", s, P), bias, offset)
 
 
 @traceable
@@ -114,7 +116,7 @@ def textureOffset(s, P, offset, bias=None) -> np.ndarray:  # noqa: N802
 def textureLodOffset(s, P, lod, offset) -> np.ndarray:  # noqa: N802
     """GLSL textureLodOffset(sampler2D, P, lod, ivec2 offset): textureLod with a texel offset."""
     offset = texel_offset("textureLodOffset", s, offset)
-    return _run(s, _coords("P", s, P), lod=lod, offset=offset)
+    return sample_batch(s, coordinates("P", s, P), lod=lod, offset=offset)
 
 
 @traceable
@@ -123,14 +125,14 @@ def textureGradOffset(s, P, dPdx, dPdy, offset) -> np.ndarray:  # noqa: N802
     """GLSL textureGradOffset(sampler2D, P, dPdx, dPdy, ivec2 offset): textureGrad with a texel offset."""
     offset = texel_offset("textureGradOffset", s, offset)
     P, dx, dy = _grad_args(s, P, dPdx, dPdy)
-    return _run(s, P, dpdx=dx, dpdy=dy, offset=offset)
+    return sample_batch(s, P, dpdx=dx, dpdy=dy, offset=offset)
 
 
 @traceable
 @other_targets
 def textureLod(s, P, lod) -> np.ndarray:  # noqa: N802  (GLSL's name)
     """GLSL textureLod(): lambda_base = lod (§8.14.1), then bias and [min_lod, max_lod]."""
-    return _run(s, _coords("P", s, P), lod=lod)
+    return sample_batch(s, coordinates("P", s, P), lod=lod)
 
 
 @traceable
@@ -138,12 +140,12 @@ def textureLod(s, P, lod) -> np.ndarray:  # noqa: N802  (GLSL's name)
 def textureGrad(s, P, dPdx, dPdy) -> np.ndarray:  # noqa: N802
     """GLSL textureGrad(): explicit derivatives of P; on a cube, of the direction (quotient rule)."""
     P, dx, dy = _grad_args(s, P, dPdx, dPdy)
-    return _run(s, P, dpdx=dx, dpdy=dy)
+    return sample_batch(s, P, dpdx=dx, dpdy=dy)
 
 
 def _grad_args(s, P, dPdx, dPdy):
-    P = _coords("P", s, P)
-    grads = [_coords(name, s, d) for name, d in (("dPdx", dPdx), ("dPdy", dPdy))]
+    P = coordinates("P", s, P)
+    grads = [coordinates(name, s, d) for name, d in (("dPdx", dPdx), ("dPdy", dPdy))]
     for name, g in zip(("dPdx", "dPdy"), grads):
         try:
             np.broadcast_shapes(g.shape, P.shape)
@@ -195,7 +197,7 @@ def textureProjGrad(s, P, dPdx, dPdy) -> np.ndarray:  # noqa: N802
 def textureQueryLevels(s) -> int:  # noqa: N802
     """GLSL textureQueryLevels() (§8.9.1): the levels a lookup can reach, q - level_base + 1
     with q = min(last level held, max_level) (GL 4.6 §8.14.3); llvmpipe returns the same."""
-    _check_sampler(s)
+    check_sampler(s)
     return int(s.last_level - s.sampler.base_level + 1)
 
 
@@ -212,7 +214,7 @@ def _level(s, lod) -> int:
 MIN_TEXEL_OFFSET, MAX_TEXEL_OFFSET = -8, 7
 
 
-def _offset(offset) -> np.ndarray:
+def checked_offset(offset) -> np.ndarray:
     """A texel offset: two integers in [MIN_TEXEL_OFFSET, MAX_TEXEL_OFFSET] (GLSL requires a
     constant expression; GL 4.6 §8.14.2), as int64 (2,)."""
     a = np.asarray(offset)
@@ -237,7 +239,7 @@ def texelFetch(s, ij, lod) -> np.ndarray:  # noqa: N802
 def texelFetchOffset(s, ij, lod, offset) -> np.ndarray:  # noqa: N802
     """GLSL texelFetchOffset(sampler2D, ivec2, int, ivec2 offset): texelFetch of ij + offset
     (§8.9.8), offset in [-8, 7] per component."""
-    return _fetch(s, "texelFetchOffset", ij, lod, _offset(offset))
+    return _fetch(s, "texelFetchOffset", ij, lod, checked_offset(offset))
 
 
 def _fetch(s, name, ij, lod, offset) -> np.ndarray:
@@ -258,11 +260,11 @@ def _fetch(s, name, ij, lod, offset) -> np.ndarray:
     inside = (i >= 0) & (i < w) & (j >= 0) & (j < h)
     rows = s.texture.offsets[d] + np.where(inside, j * w + i, 0)
     s.lookups += inside.size
-    return np.where(inside[..., None], s.texture.data[rows], np.float32(0)).astype(np.float32)
+    return np.where(inside[..., None], s.texture.fetch(rows), np.float32(0)).astype(np.float32)
 
 
 @other_targets
 def textureSize(s, lod) -> np.ndarray:  # noqa: N802
     """GLSL textureSize(): (width, height) int32 of level base + lod (cube: (S, S))."""
-    _check_sampler(s)
+    check_sampler(s)
     return s.texture.sizes[_level(s, lod)].astype(np.int32)

@@ -25,7 +25,7 @@ import numpy as np
 from . import lod as _lod
 from . import lookup as _lookup
 from .binding import checked_binding
-from .filter_reference import _texel_space
+from .filter_reference import texel_space
 from .formats import image_format
 from .mipmaps import full_chain_length, tap_weights
 from .query import query_lod, unclamped_sampler
@@ -111,7 +111,7 @@ def _fetch(tex, level, i, j, k, border):
 def sample_level(tex, smp, level, s, t, r, linear, border, offset=(0, 0, 0)) -> np.ndarray:
     """tau of level ``level`` (n,) per lookup: NEAREST, or trilinear where ``linear``, (n, 4)."""
     sizes = tex.sizes[level]
-    u, v, w = (_texel_space(x, sizes[:, a], offset[a]) for a, x in enumerate((s, t, r)))
+    u, v, w = (texel_space(x, sizes[:, a], offset[a]) for a, x in enumerate((s, t, r)))
     modes = (smp.wrap_s, smp.wrap_t, smp.wrap_r)
 
     def texel(ii, jj, kk):
@@ -164,12 +164,12 @@ class sampler3D(TargetSampler):  # noqa: N801  (GLSL's name)
         batch, flat = P.shape[:-1], P.reshape(-1, 3)
         n = len(flat)
         smp = unclamped_sampler(self.sampler) if unclamped else self.sampler
-        bias = np.zeros(n, F32) if bias is None else _lookup._per_element("bias", bias, batch)
+        bias = np.zeros(n, F32) if bias is None else _lookup.per_element("bias", bias, batch)
         if lod is None and grads is None:
             grads = implicit_derivatives(flat)
             lod = 0.0 if grads is None else None
         if lod is not None:
-            return flat, _lod.final_lambda(_lookup._per_element("lod", lod, batch), smp, bias)
+            return flat, _lod.final_lambda(_lookup.per_element("lod", lod, batch), smp, bias)
         size = self.texture.sizes[smp.base_level].astype(F32)
         with np.errstate(all="ignore"):
             px, py = (np.sqrt(((np.broadcast_to(coordinates(name, g, 3, "sampler3D's derivatives"),
