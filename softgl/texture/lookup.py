@@ -12,7 +12,7 @@ import numpy as np
 from ..glsl.trace import traceable
 from ..glsl.derivatives import dFdxCoarse, dFdyCoarse, in_fragment_stage
 from ..numba_config import current_backend
-from . import filter_reference, specialize
+from . import filter_reference, specialize, targets
 from .binding import _BoundSampler, sampler2D
 from .fetch import fetch_texels
 from .targets import other_targets, per_element_levels
@@ -24,15 +24,8 @@ def check_sampler(s) -> int:
 
 
 def coordinates(name: str, s, P) -> np.ndarray:
-    dim = check_sampler(s)
-    a = np.asarray(P)
-    if a.dtype.kind != "f":
-        raise TypeError(f"{name}: texture coordinates must be floating point, got {a.dtype} "
-                        f"(texelFetch takes integer texel coordinates)")
-    if a.ndim == 0 or a.shape[-1] != dim:
-        got = "a scalar" if a.ndim == 0 else f"last axis {a.shape[-1]}"
-        raise ValueError(f"{name}: expected shape (..., {dim}) for a {type(s).__name__}, got {got}")
-    return a.astype(np.float32, copy=False)
+    """``P`` checked as the (..., 2 | 3) float coordinates of sampler ``s``, float32."""
+    return targets.coordinates(name, P, check_sampler(s), type(s).__name__)
 
 
 def per_element(name: str, value, shape, compact: bool = False) -> np.ndarray:

@@ -14,9 +14,10 @@ import numpy as np
 from .cube_mipmaps import average_cube_edges
 from .formats import Format, image_format
 from .mipmaps import check_chain, full_chain_length, reduction
+from .targets import LevelSizes
 
 
-class _Texture:
+class _Texture(LevelSizes):
     """Shared storage of a texture's faces x levels (see the module docstring)."""
 
     faces = 1
@@ -81,14 +82,6 @@ class _Texture:
             raise ValueError(f"storage: {len(tex.offsets)} images of {tex.texels.shape} {tex.texels.dtype} "
                              f"texels do not make a {cls.__name__} of {tex.n_levels} levels")
         return tex
-
-    @property
-    def width(self) -> int:
-        return int(self.sizes[0, 0])
-
-    @property
-    def height(self) -> int:
-        return int(self.sizes[0, 1])
 
     def level(self, d: int, face: int = 0) -> np.ndarray:
         """Level ``d`` (of ``face``) decoded, (height, width, 4) float32, row 0 = t = 0."""
