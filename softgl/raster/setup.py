@@ -11,8 +11,8 @@ instead) would keep every fragment inside the viewport, so clamping each triangl
 pixel bounding box to the rectangle is the same thing, and is also the scissor test.
 
 §14.6.1 (basic polygon rasterization): window x, y are snapped to a fixed-point grid of
-SUBPIXEL_BITS = 8 sub-pixel bits (as llvmpipe does; GL requires at least 4,
-SUBPIXEL_BITS in Table 23.x). All coverage decisions are then exact int64 arithmetic,
+SUBPIXEL_BITS = 8 sub-pixel bits (as llvmpipe does; GL requires at least 4: the
+implementation-dependent SUBPIXEL_BITS of the GL 4.6 state tables, chapter 23). All coverage decisions are then exact int64 arithmetic,
 so two triangles sharing an edge decide every pixel centre the same way. The signed
 area of the snapped triangle (eq. 14.8) gives its facing (front = counter-clockwise
 unless glFrontFace(GL_CW)); zero-area triangles are dropped. Each triangle is reordered counter-clockwise and gets three edge functions

@@ -1,11 +1,5 @@
-"""Rasterizer tests: puts raster_helpers on sys.path; the backend fixture."""
-import pathlib
-import sys
-
+"""Rasterizer tests: the backend fixture (shared helpers: tests/helpers/raster.py)."""
 import pytest
-
-_HERE = pathlib.Path(__file__).resolve().parent
-sys.path.insert(0, str(_HERE))
 
 
 @pytest.fixture(params=["numba", "numpy"])

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import softgl as sg
-from raster_helpers import passthrough
+from tests.helpers.raster import passthrough
 
 TRI = np.array([[-1, -1, 0, 1], [1, -1, 0, 1], [0, 1, 0, 1]], np.float32)
 

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import softgl as sg
-from raster_helpers import jittered_grid, passthrough, render
+from tests.helpers.raster import jittered_grid, passthrough, render
 
 
 @pytest.mark.parametrize("seed", range(4))

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import softgl as sg
-from raster_helpers import passthrough, render
+from tests.helpers.raster import passthrough, render
 
 # Two full-screen quads: first at window depth 0.25 colour 1, then depth 0.75 colour 2.
 _QUAD = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], np.float32)
@@ -73,7 +73,7 @@ def test_early_depth_test_shades_only_winning_quads(backend):
 
 def test_thread_count_does_not_change_the_image():
     import numba
-    from raster_helpers import jittered_grid
+    from tests.helpers.raster import jittered_grid
     pos, tris = jittered_grid(np.random.default_rng(3), 30, 30, w_range=(0.5, 2))
     color = np.random.default_rng(4).random((len(pos), 4)).astype(np.float32)
     images = []

@@ -4,7 +4,7 @@ import pytest
 
 import softgl as sg
 from softgl.scene.transforms import clip_from_view
-from raster_helpers import passthrough, render
+from tests.helpers.raster import passthrough, render
 
 W = H = 48
 FOV = 60.0

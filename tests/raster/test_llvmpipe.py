@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from softgl.testing.llvmpipe_passthrough import PassthroughRenderer
-from raster_helpers import jittered_grid, render
+from tests.helpers.raster import jittered_grid, render
 
 
 def _ownership_scene(seed, size):

@@ -5,7 +5,7 @@ from hypothesis import strategies as st
 
 from softgl.testing import assert_bits_equal
 
-from raster_helpers import render
+from tests.helpers.raster import render
 
 W, H = 37, 29
 

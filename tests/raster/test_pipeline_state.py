@@ -16,7 +16,7 @@ import softgl as sg
 from softgl.raster import blend, state
 from softgl.raster.assembly import assemble
 
-from raster_helpers import assert_same_bits, passthrough, render
+from tests.helpers.raster import assert_same_bits, passthrough, render
 
 W, H = 37, 29
 
