@@ -21,7 +21,7 @@ Two fragment orders, both GL's observable semantics:
 - *Late*: every covered quad is shaded; discard, depth test and blending are then
   applied per fragment in primitive order.
 
-The backend (softgl.use_backend) picks rasterize_numba (default) or rasterize_reference,
+The backend (softgl.use_backend) picks rasterize_numba (default) or its numpy reference rasterize,
 and the matching interpolation of fragments.py.
 
 Fused shaders: a program compiled by softgl.compile gets, at ``_shade``, the quad records
@@ -43,12 +43,12 @@ import numpy as np
 
 from ..glsl.derivatives import fragment_stage
 from ..numba_config import current_backend
-from . import rasterize_numba, rasterize_reference
+from . import rasterize, rasterize_numba
 from .assembly import assemble, check_cull_face, point_sequence
 from .blend import ColorWrite
 from .clip import clip_triangles
 from .depth import depth_func_code, stored_depth_array
-from .fragments import Quads, build_fragments, interpolate_numba, interpolate_reference
+from .fragments import Quads, build_fragments, interpolate, interpolate_numba
 from .framebuffer import MAX_SIZE, Framebuffer
 from .program import Program
 from .lines import expand_lines, segments
@@ -67,7 +67,7 @@ from .vertex_stage import run_vertex_stage
 CHUNK_QUADS = 1 << 18
 
 _BACKENDS = {"numba": (rasterize_numba, interpolate_numba),
-             "numpy": (rasterize_reference, interpolate_reference)}
+             "numpy": (rasterize, interpolate)}
 
 
 def _colour(out, n: int, what: str):

@@ -16,7 +16,7 @@ Per fragment at pixel centre (x + 0.5, y + 0.5), with window-space barycentrics 
 - ``gl_FrontFacing`` (k,) bool from the sign of the window-space area (§14.6.1);
 - ``gl_PrimitiveID`` (k,) int32, the source primitive's number within its instance.
 
-Interpolation is written once: the numpy reference ``interpolate_reference`` and its
+Interpolation is written once: the numpy reference ``interpolate`` and its
 scalar numba twins ``triangle_weights`` / ``fragment_weights`` / ``interpolated``, the
 same float64 expressions in the same order, which both the fast path here and the
 fragment kernels softgl.compile generates call.
@@ -54,7 +54,7 @@ class Quads:
         return x, y, (np.repeat(self.mask, 4) >> j) & 1 == 1
 
 
-def interpolate_reference(tri: Triangles, quads: Quads, smooth: np.ndarray):
+def interpolate(tri: Triangles, quads: Quads, smooth: np.ndarray):
     """numpy path: gl_FragCoord (4r, 4) float32, smooth varyings (4r, C) float32,
     gl_FrontFacing (4r,) bool. The expressions are fragment_weights', vectorized."""
     x, y, _ = quads.fragment_pixels()
@@ -81,7 +81,7 @@ def triangle_weights(inv_w, area2, t):
 
 @njit_numpy_errors
 def fragment_weights(edge, zs, t, x, y, w0, w1, w2):
-    """Scalar twin of interpolate_reference at pixel (x, y) of triangle t: the
+    """Scalar twin of interpolate at pixel (x, y) of triangle t: the
     perspective-correct weights p_i (eq. 14.9, sum 1), 1 / w and window depth z_w (eq. 14.10),
     all float64, the same expressions in the same order."""
     e0 = np.float64(edge[t, 0, 0] + x * edge[t, 0, 1] + y * edge[t, 0, 2])
@@ -123,7 +123,7 @@ def _interpolate(qx, qy, qtri, vert, edge, area2, zs, inv_w, front, smooth,
 
 
 def interpolate_numba(tri: Triangles, quads: Quads, smooth: np.ndarray):
-    """numba path of interpolate_reference (same outputs)."""
+    """numba path of interpolate (same outputs)."""
     k = 4 * len(quads)
     frag_coord = np.empty((k, 4), np.float32)
     values = np.empty((k, smooth.shape[1]), np.float32)

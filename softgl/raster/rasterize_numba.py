@@ -1,6 +1,6 @@
 """Fast rasterizer: triangles binned into screen tiles, numba kernels parallel over tiles.
 
-Same semantics as rasterize_reference.py (GL 4.6 §14.6.1 coverage with the fill rule
+Same semantics as rasterize.py (GL 4.6 §14.6.1 coverage with the fill rule
 of setup.py, §17.3 per-fragment operations in primitive order) and the same integer
 edge functions and float64 depth expression, so coverage and depth agree bit for bit.
 
@@ -255,7 +255,7 @@ def visible_quads(tri: Triangles, depth: np.ndarray, code: int, write: bool, dfm
     ``dfmt`` stores them).
 
     Updates ``depth`` if ``write``; returns the Quads of every (quad, triangle) pair that
-    won a pixel, mask = the pixels it won (rasterize_reference.visible_quads).
+    won a pixel, mask = the pixels it won (rasterize.visible_quads).
     """
     height, width = depth.shape
     ntx, nty = _grid(width, height)
@@ -328,7 +328,7 @@ def _resolve(tile_start, qx, qy, qmask, z, src, keep, color, depth, test, code, 
 
 def resolve(quads: Quads, z, src, keep, color, depth, test, code, write, out: ColorWrite,
             stencil=None, sstate=None, facing=None) -> None:
-    """Per-fragment operations; see rasterize_reference.resolve (records must be tile-major)."""
+    """Per-fragment operations; see rasterize.resolve (records must be tile-major)."""
     if not test and out.replaces and keep.all() and sstate is None:
         _resolve_replace(quads.tile_start, quads.qx, quads.qy, quads.mask, src, color)
         return

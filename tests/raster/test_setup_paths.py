@@ -67,7 +67,7 @@ def test_fused_visible_quads_equal_the_reference(seed, func):
     """rasterize_numba.visible_quads (fused depth pass + records, row spans) gives the same
     depth buffer and the same set of (quad, triangle, mask) records as the numpy reference."""
     from softgl.raster import rasterize_numba as rn
-    from softgl.raster import rasterize_reference as rr
+    from softgl.raster import rasterize as rr
     rng = np.random.default_rng(seed)
     n = 90
     w = rng.uniform(0.5, 2.0, (n, 1))
