@@ -209,8 +209,8 @@ class Context:
         return Renderbuffer(self, size, 1, samples, "f4", depth=True)
 
     for _name, _feature in {
-            "texture3d": "texture3d (softgl samples 2D textures and cube maps)",
-            "texture_array": "texture_array (softgl samples 2D textures and cube maps)",
+            "texture3d": "texture3d (use sg.Texture3D with sg.Program.from_glsl)",
+            "texture_array": "texture_array (use sg.Texture2DArray with sg.Program.from_glsl)",
             "depth_texture_cube": "depth_texture_cube", "compute_shader": "compute shaders",
             "query": "queries", "scope": "scopes", "empty_framebuffer": "empty_framebuffer",
             "copy_framebuffer": "copy_framebuffer", "external_buffer": "external_buffer",
