@@ -14,6 +14,7 @@ import numpy as np
 from .cube_mipmaps import average_cube_edges
 from .formats import Format, image_format
 from .mipmaps import check_chain, full_chain_length, reduction
+from .packed import stored as packed_stored
 from .targets import LevelSizes
 
 
@@ -58,6 +59,18 @@ class _Texture(LevelSizes):
     @staticmethod
     def _check_faces(name, level):
         return level
+
+    @classmethod
+    def from_packed(cls, words, internal_format: str, **options):
+        """A texture of packed uint32 ``words`` (one per texel, the image's shape without its
+        channel axis) of GL ``internal_format`` "RGB10_A2", "R11F_G11F_B10F" or "RGB9_E5",
+        as glTexImage with the matching packed type uploads them (softgl.texture.packed,
+        GL 4.6 §8.4.4, §2.3.4, §8.5.2); ``options`` are the constructor's keywords. Texels
+        decode exactly at upload (float16 RGB, float32 RGBA for RGB10_A2); generated mip
+        levels are rounded to that storage, not back to the packed format."""
+        if options.get("srgb"):
+            raise ValueError("srgb: the packed formats are linear (GL has no sRGB variant of them)")
+        return cls(packed_stored(words, internal_format), **options)
 
     def storage(self) -> dict[str, np.ndarray]:
         """The texture as plain arrays (its format as a string), for :meth:`from_storage`; e.g. to
