@@ -159,7 +159,13 @@ GL_TEXTURE_1D, GL_TEXTURE_3D, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP_ARRAY = 0
 _COMPARE_MODE, _COMPARE_FUNC, _COMPARE_REF_TO_TEXTURE = 0x884C, 0x884D, 0x884E
 #: texel dtype -> (internal format, format, type) of glTexImage*
 _FORMATS = {"f": (0x8814, _GL_RGBA, _GL_FLOAT), "i": (0x8D82, 0x8D99, 0x1404),
-            "u": (0x8D70, 0x8D99, 0x1405), "depth": (0x8CAC, 0x1902, _GL_FLOAT)}
+            "u": (0x8D70, 0x8D99, 0x1405), "depth": (0x8CAC, 0x1902, _GL_FLOAT),
+            # packed texels, one uint32 word each (GL 4.6 Table 8.8): RGB10_A2 from
+            # UNSIGNED_INT_2_10_10_10_REV, R11F_G11F_B10F from UNSIGNED_INT_10F_11F_11F_REV,
+            # RGB9_E5 from UNSIGNED_INT_5_9_9_9_REV
+            "RGB10_A2": (0x8059, _GL_RGBA, 0x8368), "R11F_G11F_B10F": (0x8C3A, 0x1907, 0x8C3B),
+            "RGB9_E5": (0x8C3D, 0x1907, 0x8C3E)}
+_WORDS = {"u", "RGB10_A2", "R11F_G11F_B10F", "RGB9_E5"}
 
 
 @functools.lru_cache(maxsize=1)
@@ -196,7 +202,9 @@ class RawTexture:
     ``levels`` [(D, H, W, 4) ...] for 3D and array targets (a cube map array's layer-faces
     as D = 6 * layers), [(H, W, 4)] for 2D, [(W, 4)] for 1D, [(6, S, S, 4)] for a cube map; ``kind`` "f"
     (RGBA32F), "i" (RGBA32I), "u" (RGBA32UI) or "depth" (DEPTH_COMPONENT32F, one channel,
-    compare mode on with ``compare`` the GL compare function, e.g. 0x0203 for LEQUAL)."""
+    compare mode on with ``compare`` the GL compare function, e.g. 0x0203 for LEQUAL), or
+    a packed format "RGB10_A2", "R11F_G11F_B10F", "RGB9_E5" with levels of uint32 words
+    [(H, W)] ([(6, S, S)] for a cube map)."""
 
     def __init__(self, target, levels, kind="f", compare=None):
         import ctypes
@@ -209,7 +217,7 @@ class RawTexture:
         for pname, value in _UNPACK:
             gl["store"](pname, value)
         internal, fmt, typ = _FORMATS[kind]
-        dtype = {"i": np.int32, "u": np.uint32}.get(kind, np.float32)
+        dtype = np.int32 if kind == "i" else np.uint32 if kind in _WORDS else np.float32
         for d, lv in enumerate(levels):
             a = np.ascontiguousarray(lv, dtype)
             if target == GL_TEXTURE_1D:
