@@ -76,7 +76,8 @@ def test_packed_floats_are_exact_float16s():
     for v in values:
         np.testing.assert_array_equal(v.astype(np.float16).astype(np.float64), v)
     # and a float32 RGB10_A2 store is needed: c / 1023 is not a float16 in general
-    assert (unorm(np.arange(1024), 10).astype(np.float16) != unorm(np.arange(1024), 10).astype(np.float32)).any()
+    c = unorm(np.arange(1024), 10)
+    assert (c.astype(np.float16) != c.astype(np.float32)).any()
 
 
 def all_words(shape):
