@@ -1,8 +1,8 @@
 """Packed texel formats (softgl.texture.packed): every code of every channel against the
 GL 4.6 formulas, written here in float64 (§2.3.5 eq. 2.1, §2.3.4.3/4, §8.5.2); the claim
 that R11F_G11F_B10F and RGB9_E5 values are all exactly float16s; the public upload
-(Texture2D / TextureCube.from_packed); and texelFetch / NEAREST lookups against Mesa
-llvmpipe given the same words through glTexImage2D with the packed types: R11F_G11F_B10F
+(Texture2D / TextureCube.from_packed); and texelFetch / NEAREST lookups (2D and cube
+maps, random words and directions) against Mesa llvmpipe given the same words through glTexImage2D with the packed types: R11F_G11F_B10F
 and RGB9_E5 equal llvmpipe's exactly (inf and NaN included); RGB10_A2 alpha is exact and
 RGB within one float32 ulp (see ``agree``).
 """
@@ -121,7 +121,7 @@ def test_bad_arguments_name_them():
 def test_fetch_and_nearest_equal_llvmpipe(gl, fmt):
     h, w = 24, 40
     words = all_words((h, w))
-    smp = sg.Sampler(min_filter="nearest", mag_filter="nearest")
+    smp = NEAREST
     s = sg.sampler2D(sg.Texture2D.from_packed(words, fmt), smp)
     j, i = np.mgrid[0:h, 0:w]
     ij = np.stack([i, j], -1).reshape(-1, 2)
@@ -141,3 +141,13 @@ def agree(ours, theirs, fmt):
         return
     np.testing.assert_allclose(ours[:, :3], theirs[:, :3], rtol=2.0 ** -23, atol=0)
     np.testing.assert_array_equal(ours[:, 3], theirs[:, 3])
+
+
+@pytest.mark.parametrize("fmt", ["RGB10_A2", "R11F_G11F_B10F", "RGB9_E5"])
+def test_cube_nearest_equals_llvmpipe(gl, fmt):
+    words = all_words((6, 8, 8))
+    directions = RNG.normal(size=(2000, 3)).astype(np.float32)
+    s = sg.samplerCube(sg.TextureCube.from_packed(words, fmt), NEAREST)
+    theirs = O.sample_target(gl, "samplerCube", O.GL_TEXTURE_CUBE_MAP, [words], NEAREST, directions,
+                             lod=0.0, texels=fmt)
+    agree(sg.textureLod(s, directions, 0.0), theirs, fmt)
