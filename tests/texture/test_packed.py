@@ -2,9 +2,9 @@
 GL 4.6 formulas, written here in float64 (§2.3.5 eq. 2.1, §2.3.4.3/4, §8.5.2); the claim
 that R11F_G11F_B10F and RGB9_E5 values are all exactly float16s; the public upload
 (Texture2D / TextureCube.from_packed); and texelFetch / NEAREST lookups (2D and cube
-maps, random words and directions) against Mesa llvmpipe given the same words through glTexImage2D with the packed types: R11F_G11F_B10F
-and RGB9_E5 equal llvmpipe's exactly (inf and NaN included); RGB10_A2 alpha is exact and
-RGB within one float32 ulp (see ``agree``).
+maps, random words and directions) against Mesa llvmpipe given the same words through
+glTexImage2D with the packed types: R11F_G11F_B10F and RGB9_E5 equal llvmpipe's exactly
+(inf and NaN included); RGB10_A2 alpha is exact and RGB within one float32 ulp (``agree``).
 """
 import numpy as np
 import pytest
