@@ -194,15 +194,6 @@ def textureQueryLevels(s) -> int:  # noqa: N802
     return int(s.last_level - s.sampler.base_level + 1)
 
 
-def _level(s, lod) -> int:
-    if isinstance(lod, bool) or not isinstance(lod, (int, np.integer)):
-        raise TypeError(f"lod: expected an integer level, got {lod!r}")
-    d = s.sampler.base_level + int(lod)
-    if not 0 <= d < s.texture.n_levels:
-        raise ValueError(f"lod: level {d} does not exist (the texture has {s.texture.n_levels})")
-    return d
-
-
 #: GL 4.6 Table 23.53: MIN_PROGRAM_TEXEL_OFFSET, MAX_PROGRAM_TEXEL_OFFSET (llvmpipe's too)
 MIN_TEXEL_OFFSET, MAX_TEXEL_OFFSET = -8, 7
 
@@ -248,7 +239,7 @@ def _fetch(s, name, ij, lod, offset) -> np.ndarray:
         levels = per_element_levels("lod", lod, a.shape[:-1]) + s.sampler.base_level
         s.lookups += i.size
         return fetch_texels(s.texture, 0, levels, i, j).reshape(a.shape[:-1] + (4,))
-    d = _level(s, lod)
+    d = targets.level_of("lod", s, lod)
     w, h = s.texture.sizes[d]
     inside = (i >= 0) & (i < w) & (j >= 0) & (j < h)
     rows = s.texture.offsets[d] + np.where(inside, j * w + i, 0)
@@ -260,4 +251,4 @@ def _fetch(s, name, ij, lod, offset) -> np.ndarray:
 def textureSize(s, lod) -> np.ndarray:  # noqa: N802
     """GLSL textureSize(): (width, height) int32 of level base + lod (cube: (S, S))."""
     check_sampler(s)
-    return s.texture.sizes[_level(s, lod)].astype(np.int32)
+    return s.texture.sizes[targets.level_of("lod", s, lod)].astype(np.int32)
