@@ -54,8 +54,9 @@ class Scopes:
     def declare(self, var: Variable):
         self.stack[-1].names[var.name] = var
 
-    def declared_here(self, name: str) -> bool:
-        return name in self.stack[-1].names
+    def declared_here(self, name: str):
+        """The variable ``name`` declared in the innermost scope, or None."""
+        return self.stack[-1].names.get(name)
 
     def lookup(self, name: str):
         for s in reversed(self.stack):

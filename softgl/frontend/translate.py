@@ -550,7 +550,7 @@ class Translator:
             self.error("storage qualifiers are not allowed on local variables", d)
         for dec in d.declarators:
             t = self.resolve(spec, dec.dims)
-            prior = self.scopes.stack[-1].names.get(dec.name)
+            prior = self.scopes.declared_here(dec.name)
             if prior is not None and not (prior.implicit_size and t.element == prior.type.element):
                 self.error(f"'{dec.name}' is already declared in this scope", dec)
             if dec.name.startswith("gl_"):
@@ -572,7 +572,7 @@ class Translator:
             py = self.local_name(dec.name)
             self.emit(f"{py} = {code}")
             self.scopes.declare(Variable(dec.name, t, py, "local", self.mask_scope,
-                                         implicit_size=dec.init is None and implicit))
+                                         implicit_size=implicit))
 
     def condition(self, node) -> str:
         code, t = self.expr(node)
