@@ -1,7 +1,7 @@
 """The GLSL syntax tree (GLSL 4.60 §9 grammar), one small node class per construct.
 
 Every node keeps the ``line`` and ``col`` of its first token for error messages; the
-type checker (types.py, check.py) stores each expression's type in ``node.type``.
+translator (translate.py) checks types as it goes and stores none in the tree.
 """
 from __future__ import annotations
 
@@ -12,6 +12,15 @@ from dataclasses import dataclass, field
 class Node:
     line: int
     col: int
+
+
+def walk(node: Node):
+    """``node`` and every node below it, depth first."""
+    yield node
+    for v in vars(node).values():
+        for item in (v if isinstance(v, list) else [v]):
+            if isinstance(item, Node):
+                yield from walk(item)
 
 
 # ----- types as written -----

@@ -101,20 +101,10 @@ def _effects(node) -> bool:
 def _implicit_size(roots, name: str) -> int | None:
     """The size of an array declared without one (GLSL 1.20 §4.1.9): one more than the
     largest integral constant index used on ``name`` in ``roots``; None if none is."""
-    largest = -1
-
-    def visit(n):
-        nonlocal largest
-        if (isinstance(n, A.Index) and isinstance(n.base, A.Ident) and n.base.name == name
-                and isinstance(n.index, A.Literal) and n.index.kind in ("int", "uint")):
-            largest = max(largest, int(n.index.value))
-        for v in vars(n).values():
-            for item in (v if isinstance(v, list) else [v]):
-                if isinstance(item, A.Node):
-                    visit(item)
-    for root in roots:
-        visit(root)
-    return largest + 1 if largest >= 0 else None
+    sizes = [int(n.index.value) + 1 for root in roots for n in A.walk(root)
+             if isinstance(n, A.Index) and isinstance(n.base, A.Ident) and n.base.name == name
+             and isinstance(n.index, A.Literal) and n.index.kind in ("int", "uint")]
+    return max(sizes, default=None)
 
 
 class _Loop:
@@ -469,19 +459,9 @@ class Translator:
         self.fn = None
 
     def calls_discarding(self, node) -> bool:
-        found = False
-
-        def visit(n):
-            nonlocal found
-            if isinstance(n, A.Call) and isinstance(n.callee, str):
-                for uf in self.functions.get(n.callee, []):
-                    found |= uf.discards
-            for v in vars(n).values():
-                for item in (v if isinstance(v, list) else [v]):
-                    if isinstance(item, A.Node):
-                        visit(item)
-        visit(node)
-        return found
+        """True if ``node`` calls a user function that may discard."""
+        return any(uf.discards for n in A.walk(node) if isinstance(n, A.Call) and isinstance(n.callee, str)
+                   for uf in self.functions.get(n.callee, []))
 
     # ----- statements -----
     def exit_masks(self, jumps) -> list[str]:
